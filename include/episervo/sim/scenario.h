@@ -1,0 +1,110 @@
+#pragma once
+/// \file scenario.h
+/// \brief Scenario: the plain configuration of one run, with defaults and validate().
+///
+/// Every field has a default member initializer and a unit. The YAML names are the
+/// dotted paths of the fields (`robot.max_v_mps`, `controller.kc`, ...); the strict
+/// loader lives in episervo/io/scenario_yaml.h. The core never reads files.
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "episervo/geometry/pose.h"
+
+namespace episervo {
+
+/// A configuration value out of range or inconsistent. `key()` is the dotted name
+/// (e.g. "controller.T_s"), so the loader can point at the file and line.
+class ConfigError : public std::runtime_error {
+public:
+  ConfigError(std::string key, const std::string& message)
+      : std::runtime_error(key + ": " + message), key_(std::move(key)), message_(message) {}
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+private:
+  std::string key_;
+  std::string message_;
+};
+
+namespace sim {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+struct RobotConfig {
+  /// initial pose (x [m], z [m], phi [rad]); YAML `robot.initial_pose: [x_m, z_m, phi_deg]`.
+  geometry::Pose2 initial_pose{-3.0, -8.0, -30.0 * kDegToRad};
+  double max_v_mps = 1.2;    ///< |v| saturation [m/s]
+  double max_w_radps = 2.0;  ///< |w| saturation [rad/s]
+};
+
+struct CameraConfig {
+  double focal_mm = 6.0;    ///< true focal length [mm]
+  double pixel_mm = 0.01;   ///< true pixel size [mm] (square pixels); alpha_x = focal_mm / pixel_mm [px]
+  std::array<int, 2> image_size_px{640, 480};  ///< [width, height] [px]; principal point at the centre
+  double noise_px = 0.0;       ///< std. dev. of Gaussian pixel noise on image points [px]
+  double outlier_ratio = 0.0;  ///< fraction of correspondences replaced by random image points, [0, 1)
+  double rate_hz = 30.0;       ///< camera frame rate [Hz]; estimated epipoles are refreshed at this rate
+  double alphaX() const { return focal_mm / pixel_mm; }  ///< [px]
+  double alphaY() const { return focal_mm / pixel_mm; }  ///< [px]
+};
+
+struct EpipolesConfig {
+  enum class Source { Analytic, Estimated };
+  enum class Estimator { Fm8Point, FmRansac, UsacMagsac, UsacAccurate, Essential };
+  Source source = Source::Analytic;            ///< `analytic` (eq. 5) or `estimated` (from image points)
+  Estimator estimator = Estimator::Fm8Point;   ///< `fm_8point`, `fm_ransac`, `usac_magsac`, `usac_accurate`, `essential`
+  double ransac_threshold_px = 1.0;            ///< inlier threshold of robust estimators [px]
+  double confidence = 0.999;                   ///< RANSAC confidence, (0, 1)
+  int min_points = 8;                          ///< fewer visible correspondences: the estimate is refused
+};
+
+struct ControllerConfig {
+  double focal_mm = 6.0;  ///< focal length the controller believes [mm]; alpha_x,e = focal_mm / camera.pixel_mm
+  double d_m = 12.0;      ///< distance to the target the controller believes (d_e in (9)) [m], > 0
+  double T_s = 100.0;     ///< time to drive the epipoles to zero, T in (18) [s]
+  double Th_rad = 0.03;   ///< switching threshold T_h of Proposition 1 [rad], (0, pi/2)
+  double kc = 0.4;        ///< pole-placement gain k_c of (13) [1/s]
+  double kt = 0.6;        ///< pole-placement gain k_t of (13) [1/s]
+  double kc_sm = 10.0;    ///< switching gain k_c^sm of (12) [px/s]
+  double kt_sm = 2.0;     ///< switching gain k_t^sm of (12) [px/s]
+  double M = 0.5;         ///< bounded-law translational gain M of (15) [m/s]
+  double N = 0.4;         ///< bounded-law angular gain N of (15) [rad/s]
+  double singular_ecx_px = 100.0;  ///< amplitude of e_cx^d(0) when starting within T_h of the singularity [px]
+  double boundary_layer_px = 2.0;  ///< width of the boundary layer that replaces sign() once t > T_s [px], >= 0
+  double goal_tolerance_px = 0.5;  ///< end-game: both |epipoles| below this after T_s -> stop [px], > 0
+};
+
+struct SimConfig {
+  double dt_s = 0.01;          ///< control period [s]
+  double duration_s = 120.0;   ///< run length [s]
+  std::uint64_t seed = 1;      ///< seed of all randomness in the run
+};
+
+struct OutputConfig {
+  enum class Images { Off, EveryN, CameraRate };
+  Images images = Images::Off;  ///< `off`, `every_n`, `camera_rate`
+  int images_every_n = 10;      ///< with `every_n`: one frame every N control periods
+  bool video = true;            ///< with images on: also write video.mp4
+  bool plots = false;           ///< write per-run plots (gnuplot)
+};
+
+/// One run's configuration.
+struct Scenario {
+  std::string name = "scenario";  ///< free text; defaults to the file's stem
+  std::string scene;              ///< scene file, relative to the scenario file (empty: none)
+  RobotConfig robot;
+  CameraConfig camera;
+  EpipolesConfig epipoles;
+  ControllerConfig controller;
+  SimConfig sim;
+  OutputConfig output;
+
+  /// Throws ConfigError naming the first offending key.
+  void validate() const;
+};
+
+}  // namespace sim
+}  // namespace episervo

@@ -1,0 +1,1 @@
+target_sources(episervo_io PRIVATE run_writer.cpp)

@@ -1,0 +1,1 @@
+target_sources(episervo_core PRIVATE unicycle.cpp)

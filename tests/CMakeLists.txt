@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# episervo_add_gtest(NAME SOURCES... [LIBS ...]): one gtest binary, its tests registered with ctest.
+function(episervo_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main episervo_warnings)
+  target_compile_definitions(${name} PRIVATE
+    EPISERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EPISERVO_BINARY="$<TARGET_FILE:episervo>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(integration)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+if(EPISERVO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED)
+# Google Benchmark programs: built by default, never run by ctest.
+function(episervo_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark episervo_warnings)
+  target_compile_definitions(${name} PRIVATE EPISERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/vision.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake OPTIONAL)
