@@ -1,1 +1,112 @@
+#include "episervo/control/epipolar_smc_task.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace episervo {
+namespace control {
+
+namespace {
+void require(bool ok, const char* member, const char* expected) {
+  if (!ok) throw std::invalid_argument(std::string("EpipolarSmcParams::") + member + ": expected " + expected);
+}
+bool finite(const geometry::Epipoles& e) { return std::isfinite(e.ecx) && std::isfinite(e.etx); }
+}  // namespace
+
+void EpipolarSmcParams::validate() const {
+  require(std::isfinite(alpha_x) && alpha_x > 0.0, "alpha_x", "> 0");
+  require(std::isfinite(d) && d > 0.0, "d", "> 0");
+  require(std::isfinite(T) && T > 0.0, "T", "> 0");
+  require(std::isfinite(Th) && Th > 0.0 && Th < M_PI / 2.0, "Th", "in (0, pi/2)");
+  require(std::isfinite(kc) && kc > 0.0, "kc", "> 0");
+  require(std::isfinite(kt) && kt > 0.0, "kt", "> 0");
+  require(std::isfinite(kc_sm) && kc_sm > 0.0, "kc_sm", "> 0");
+  require(std::isfinite(kt_sm) && kt_sm > 0.0, "kt_sm", "> 0");
+  require(std::isfinite(M) && M > 0.0, "M", "> 0");
+  require(std::isfinite(N) && N > 0.0, "N", "> 0");
+  require(std::isfinite(singular_amplitude) && singular_amplitude >= 0.0, "singular_amplitude", ">= 0");
+  require(std::isfinite(boundary_layer) && boundary_layer >= 0.0, "boundary_layer", ">= 0");
+  require(std::isfinite(control_period) && control_period > 0.0, "control_period", "> 0");
+}
+
+const char* toString(Law law) {
+  switch (law) {
+    case Law::Decoupling: return "decoupling";
+    case Law::Bounded: return "bounded";
+    case Law::Terminal: return "terminal";
+    case Law::Hold: return "hold";
+  }
+  return "unknown";
+}
+
+EpipolarSmcTask::EpipolarSmcTask(const EpipolarSmcParams& params) { setParameters(params); }
+
+void EpipolarSmcTask::setParameters(const EpipolarSmcParams& params) {
+  params.validate();
+  params_ = params;
+}
+
+void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
+  if (!m0.valid || !finite(m0.e))
+    throw std::invalid_argument("EpipolarSmcTask::initialize: the initial epipoles must be valid and finite");
+  const double a0 = std::fabs(std::atan(m0.e.ecx / params_.alpha_x));
+  traj_ = EpipoleReferenceTrajectory(m0.e.ecx, m0.e.etx, params_.T, a0, params_.Th, params_.singular_amplitude);
+  initialized_ = true;
+  arrived_ = false;
+}
+
+double EpipolarSmcTask::terminalBoundaryLayer() const {
+  return std::max(params_.boundary_layer, params_.alpha_x * params_.N * params_.control_period);
+}
+
+const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMeasurement& m) {
+  if (!initialized_) throw std::logic_error("EpipolarSmcTask::computeControlLaw: call initialize() first");
+  ref_ = traj_.at(t);
+  u_[0] = 0.0;
+  u_[1] = 0.0;
+  if (!m.valid || !finite(m.e)) {
+    law_ = Law::Hold;
+    return u_;
+  }
+  const EpipolarSmcParams& p = params_;
+  angles_ = geometry::anglesFromEpipoles(m.e, m.branch, p.alpha_x);
+  s_[0] = m.e.ecx - ref_.ecx;
+  s_[1] = m.e.etx - ref_.etx;
+
+  LawInputs in;
+  in.sc = s_[0];
+  in.st = s_[1];
+  in.ecx_dot_ref = ref_.ecx_dot;
+  in.etx_dot_ref = ref_.etx_dot;
+  in.sin_phi_minus_psi = std::sin(angles_.phi_minus_psi);
+  const double rc = m.e.ecx / p.alpha_x, rt = m.e.etx / p.alpha_x;
+  in.cos2_phi_minus_psi = 1.0 / (1.0 + rc * rc);  // cos^2(atan r)
+  in.cos2_psi = 1.0 / (1.0 + rt * rt);
+
+  robot::Twist u;
+  // Arrival: the images say the current camera is no longer behind the target camera
+  // (it reached the target's principal plane). Latched: the robot never drives past it.
+  if (!m.branch.current_behind_target) arrived_ = true;
+  if (t > p.T || arrived_) {
+    // Terminal phase: v = 0; rotate in place until e_cx = e_tx, which holds iff phi = 0
+    // (e_cx = alpha tan(phi - psi), e_tx = -alpha tan(psi)), whatever alpha and d are.
+    law_ = Law::Terminal;
+    u = boundedLaw(p.M, p.N, 0.0, saturate(m.e.ecx - m.e.etx, terminalBoundaryLayer()));
+  } else if (angles_.singular_distance < p.Th) {
+    law_ = Law::Bounded;
+    const double b = -in.sin_phi_minus_psi;  // (17)
+    u = boundedLaw(p.M, p.N, signum(in.st * b), signum(in.sc));
+  } else {
+    law_ = Law::Decoupling;
+    const DecouplingGains g{p.alpha_x, p.d, p.kc, p.kt, p.kc_sm, p.kt_sm};
+    u = decouplingLaw(in, g, signum(in.sc), signum(in.st));
+  }
+  u_[0] = std::isfinite(u.v) ? u.v : 0.0;
+  u_[1] = std::isfinite(u.w) ? u.w : 0.0;
+  return u_;
+}
+
+}  // namespace control
+}  // namespace episervo

@@ -1,1 +1,3 @@
-target_sources(episervo_core PRIVATE scenario.cpp simulation.cpp)
+target_sources(episervo_core PRIVATE simulation.cpp run_summary.cpp)
+target_sources(episervo_core PRIVATE scenario_validate.cpp)
+target_sources(episervo_core PRIVATE random.cpp)

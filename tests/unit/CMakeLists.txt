@@ -4,3 +4,4 @@ episervo_add_gtest(episervo_core_tests
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)
   add_subdirectory(vision)
 endif()
+add_subdirectory(io)

@@ -81,6 +81,9 @@ struct SimConfig {
   double dt_s = 0.01;          ///< control period [s]
   double duration_s = 120.0;   ///< run length [s]
   std::uint64_t seed = 1;      ///< seed of all randomness in the run
+  double converged_x_m = 0.01;      ///< summary: converged if |x_final| <= this [m] ...
+  double converged_phi_deg = 0.5;   ///< ... and |phi_final| <= this [deg] ...
+  double passed_target_m = 0.01;    ///< ... and z never exceeded this (else passed_target) [m]
 };
 
 struct OutputConfig {

@@ -1,0 +1,133 @@
+#pragma once
+/// \file epipolar_smc_task.h
+/// \brief EpipolarSmcTask: the commuted sliding-mode epipolar servo of Becerra & Sagüés.
+///
+/// H. M. Becerra and C. Sagüés, "A Sliding Mode Control Law for Epipolar Visual Servoing
+/// of Differential-Drive Robots", IROS 2008. Equation numbers are the paper's.
+///
+/// Outputs: the x-coordinates of the current and target epipoles, \f$e_{cx}, e_{tx}\f$ (5).
+/// Sliding surfaces (10): \f$\mathbf s = [e_{cx}-e^d_{cx},\ e_{tx}-e^d_{tx}]^T\f$ with the
+/// references (18). The command \f$\mathbf u = [v,\ \omega]^T\f$ is
+///  - away from the singularity, the decoupling-based law (14)
+///    \f[ \mathbf u_{db} = \mathbf M^{-1}(\phi,\psi)\Big(\dot{\mathbf e}^d
+///        - \begin{bmatrix}k_c^{sm}\operatorname{sign}(s_c)\\ k_t^{sm}\operatorname{sign}(s_t)\end{bmatrix}
+///        - \begin{bmatrix}k_c & 0\\ 0 & k_t\end{bmatrix}\xi\Big); \f]
+///  - when \f$\phi-\psi\f$ is within \f$T_h\f$ of a multiple of \f$\pi\f$ (Proposition 1),
+///    the bounded law (15) \f$\mathbf u_b = [-M\operatorname{sign}(s_t b),\ -N\operatorname{sign}(s_c)]^T\f$,
+///    \f$b = -\sin(\phi-\psi)\f$ (17);
+///  - terminal phase (episervo's end-game, not in the paper), from t > T or from the first
+///    measurement saying the current camera is no longer behind the target camera (it has
+///    reached the target's principal plane; latched): the references are zero and the robot is
+///    on the zero dynamics (19) within its tracking error. Translation stops, \f$v = 0\f$: near
+///    the goal the decoupling gain \f$d_e/d\f$ is unbounded and a switched v chatters through
+///    the target. The rotation \f$\omega = -N\,\mathrm{sat}((e_{cx}-e_{tx})/\Phi)\f$ turns the
+///    robot in place until \f$e_{cx} = e_{tx}\f$, which holds iff \f$\phi = 0\f$
+///    (\f$e_{cx} = \alpha_x\tan(\phi-\psi)\f$, \f$e_{tx} = -\alpha_x\tan\psi\f$), whatever the
+///    true \f$\alpha_x\f$ and d; \f$\Phi = \max(\Phi_0, \alpha_{x,e} N\,\Delta t)\f$ keeps the
+///    discrete loop gain at most 1 (no limit cycle).
+///
+/// The quantities \f$\sin(\phi-\psi), \cos^2(\phi-\psi), \cos^2\psi\f$ come from the epipoles and the
+/// branch (geometry::anglesFromEpipoles), with \f$d = d_e > 0\f$ and \f$\alpha_x = \alpha_{x,e}\f$ the
+/// values the controller believes. A measurement marked invalid gives a zero command (law Hold).
+///
+/// Usage, in the style of vpServo:
+/// \code
+/// episervo::control::EpipolarSmcParams p;      // the paper's gains by default
+/// p.alpha_x = 600.0; p.d = 12.0; p.control_period = 0.01;
+/// episervo::control::EpipolarSmcTask task(p);
+/// episervo::control::EpipoleMeasurement m = measure(pose);   // e_cx, e_tx, branch
+/// task.initialize(m);                                        // references (18) from e(0)
+/// for (double t = 0; t < 120.0; t += p.control_period) {
+///   const vpColVector& u = task.computeControlLaw(t, measure(pose));  // [v, w]
+///   pose = episervo::robot::integrate(pose, {u[0], u[1]}, p.control_period);
+/// }
+/// \endcode
+/// computeControlLaw() allocates nothing and does no I/O.
+
+#include <visp3/core/vpColVector.h>
+
+#include "episervo/control/laws.h"
+#include "episervo/control/references.h"
+#include "episervo/geometry/epipoles.h"
+
+namespace episervo {
+namespace control {
+
+/// Parameters of the task, the paper's values by default (Section VI).
+struct EpipolarSmcParams {
+  double alpha_x = 600.0;     ///< focal length the controller believes, alpha_{x,e} [px], > 0
+  double d = 12.0;            ///< distance the controller believes, d_e [m], > 0
+  double T = 100.0;           ///< time to zero the epipoles (18) [s], > 0
+  double Th = 0.03;           ///< switching threshold T_h [rad], in (0, pi/2)
+  double kc = 0.4;            ///< (13) [1/s], > 0
+  double kt = 0.6;            ///< (13) [1/s], > 0
+  double kc_sm = 10.0;        ///< (12) [px/s], > 0
+  double kt_sm = 2.0;         ///< (12) [px/s], > 0
+  double M = 0.5;             ///< (15) [m/s], > 0
+  double N = 0.4;             ///< (15) [rad/s], > 0
+  double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
+  double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
+  double control_period = 0.01;       ///< Delta t [s], > 0
+  /// Throws std::invalid_argument naming the first bad member.
+  void validate() const;
+};
+
+/// The law in force at a step (the `law` column of log.csv).
+enum class Law {
+  Decoupling,  ///< (14)
+  Bounded,     ///< (15)
+  Terminal,    ///< after T: v = 0, w from (15) with a boundary layer
+  Hold         ///< no valid measurement: zero command
+};
+const char* toString(Law law);
+
+/// One measurement of the epipoles, as the task receives it.
+struct EpipoleMeasurement {
+  geometry::Epipoles e;    ///< [px] relative to the principal point
+  geometry::Branch branch; ///< cheirality (which side of each camera the other one is)
+  bool valid = true;       ///< false: refused estimate, the task holds
+};
+
+class EpipolarSmcTask {
+public:
+  explicit EpipolarSmcTask(const EpipolarSmcParams& params = EpipolarSmcParams());
+
+  /// Replaces the parameters (validated). The references are kept until the next initialize().
+  void setParameters(const EpipolarSmcParams& params);
+  const EpipolarSmcParams& getParameters() const { return params_; }
+
+  /// Builds the references (18) from the epipoles at t = 0 (teach-by-showing start).
+  /// Throws std::invalid_argument if the measurement is invalid or not finite.
+  void initialize(const EpipoleMeasurement& m0);
+  bool isInitialized() const { return initialized_; }
+
+  /// One control period at time t [s]: returns [v (m/s), w (rad/s)], always finite, with
+  /// |v| bounded by max(M, the decoupling law's value) — actuator limits are applied by the caller.
+  const vpColVector& computeControlLaw(double t, const EpipoleMeasurement& m);
+
+  /// This step's sliding surfaces (10) [px]: [s_c, s_t] (= the tracking errors xi).
+  const vpColVector& getError() const { return s_; }
+  /// This step's references and their derivatives.
+  const EpipoleReference& getReference() const { return ref_; }
+  const EpipoleReferenceTrajectory& getReferenceTrajectory() const { return traj_; }
+  /// Angles recovered from the last measurement.
+  const geometry::EpipolarAngles& getAngles() const { return angles_; }
+  /// The law in force at the last step.
+  Law getLaw() const { return law_; }
+  /// Boundary-layer width used in the terminal phase [px].
+  double terminalBoundaryLayer() const;
+
+private:
+  EpipolarSmcParams params_;
+  EpipoleReferenceTrajectory traj_;
+  EpipoleReference ref_;
+  geometry::EpipolarAngles angles_;
+  vpColVector u_{2, 0.0};
+  vpColVector s_{2, 0.0};
+  Law law_ = Law::Hold;
+  bool initialized_ = false;
+  bool arrived_ = false;
+};
+
+}  // namespace control
+}  // namespace episervo

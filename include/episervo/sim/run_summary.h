@@ -1,0 +1,51 @@
+#pragma once
+/// \file run_summary.h
+/// \brief Statistics of a run (the content of summary.json), accumulated step by step.
+
+#include <string>
+
+#include "episervo/sim/step_record.h"
+
+namespace episervo {
+namespace sim {
+
+struct RunSummary {
+  std::string scenario;
+  bool converged = false;          ///< |x_f| <= sim.converged_x_m and |phi_f| <= sim.converged_phi_deg, and the target was not passed
+  geometry::Pose2 final_pose;      ///< pose at the last row
+  double mse_xi_c_px2 = 0.0;       ///< mean of xi_c^2 over rows with t <= T [px^2]
+  double mse_xi_t_px2 = 0.0;       ///< mean of xi_t^2 over rows with t <= T [px^2]
+  double max_abs_v_mps = 0.0;      ///< max |v| applied [m/s]
+  double max_abs_w_radps = 0.0;    ///< max |w| applied [rad/s]
+  double max_abs_v_cmd_mps = 0.0;  ///< max |v| asked by the law [m/s]
+  double max_abs_w_cmd_radps = 0.0;///< max |w| asked by the law [rad/s]
+  double bounded_law_fraction = 0.0;  ///< fraction of rows under (15) (bounded or terminal)
+  long law_switches = 0;           ///< changes of the law in force between consecutive rows
+  long hold_steps = 0;             ///< rows with no valid measurement
+  bool passed_target = false;      ///< z > sim.passed_target_m at some row
+  double max_z_m = -1e300;         ///< largest z over the run [m]
+  long steps = 0;                  ///< rows
+  bool crossed_singularity = false;  ///< the measured e_cx took the sign opposite to e_cx(0) during t <= T/2
+  double simulated_time_s = 0.0;   ///< duration covered [s]
+};
+
+/// Accumulates a RunSummary from StepRecords.
+class RunStatistics {
+public:
+  RunStatistics(std::string scenario, double T, double converged_x_m, double converged_phi_rad,
+                double passed_target_m);
+  void add(const StepRecord& r);
+  RunSummary finish() const;
+
+private:
+  RunSummary s_;
+  double T_, conv_x_, conv_phi_, passed_z_;
+  double sum_c_ = 0.0, sum_t_ = 0.0;
+  long n_track_ = 0, n_bounded_ = 0;
+  bool has_prev_ = false;
+  control::Law prev_law_ = control::Law::Hold;
+  double first_ecx_sign_ = 0.0;
+};
+
+}  // namespace sim
+}  // namespace episervo

@@ -1,0 +1,55 @@
+#include "episervo/sim/run_summary.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace episervo {
+namespace sim {
+
+RunStatistics::RunStatistics(std::string scenario, double T, double converged_x_m, double converged_phi_rad,
+                             double passed_target_m)
+    : T_(T), conv_x_(converged_x_m), conv_phi_(converged_phi_rad), passed_z_(passed_target_m) {
+  s_.scenario = std::move(scenario);
+}
+
+void RunStatistics::add(const StepRecord& r) {
+  ++s_.steps;
+  s_.final_pose = r.pose;
+  s_.simulated_time_s = r.t;
+  s_.max_z_m = std::max(s_.max_z_m, r.pose.z);
+  if (r.pose.z > passed_z_) s_.passed_target = true;
+  s_.max_abs_v_mps = std::max(s_.max_abs_v_mps, std::fabs(r.applied.v));
+  s_.max_abs_w_radps = std::max(s_.max_abs_w_radps, std::fabs(r.applied.w));
+  s_.max_abs_v_cmd_mps = std::max(s_.max_abs_v_cmd_mps, std::fabs(r.commanded.v));
+  s_.max_abs_w_cmd_radps = std::max(s_.max_abs_w_cmd_radps, std::fabs(r.commanded.w));
+  if (r.law == control::Law::Bounded || r.law == control::Law::Terminal) ++n_bounded_;
+  if (r.law == control::Law::Hold) ++s_.hold_steps;
+  if (has_prev_ && r.law != prev_law_) ++s_.law_switches;
+  prev_law_ = r.law;
+  has_prev_ = true;
+  if (r.t <= T_ && r.measurement_valid) {
+    sum_c_ += r.sc * r.sc;
+    sum_t_ += r.st * r.st;
+    ++n_track_;
+    // A crossing of e_cx = 0 in the first half, where |e^d_cx| >= |e^d_cx(0)| / 2: a genuine
+    // passage through the singularity, not the end-game's chatter around zero.
+    const double sg = (r.measured.ecx > 0.0) - (r.measured.ecx < 0.0);
+    if (s_.steps == 1) first_ecx_sign_ = sg;
+    else if (r.t <= 0.5 * T_ && first_ecx_sign_ != 0.0 && sg == -first_ecx_sign_) s_.crossed_singularity = true;
+  }
+}
+
+RunSummary RunStatistics::finish() const {
+  RunSummary out = s_;
+  if (n_track_ > 0) {
+    out.mse_xi_c_px2 = sum_c_ / static_cast<double>(n_track_);
+    out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);
+  }
+  if (out.steps > 0) out.bounded_law_fraction = static_cast<double>(n_bounded_) / static_cast<double>(out.steps);
+  out.converged = out.steps > 0 && std::fabs(out.final_pose.x) <= conv_x_ &&
+                  std::fabs(out.final_pose.phi) <= conv_phi_ && !out.passed_target;
+  return out;
+}
+
+}  // namespace sim
+}  // namespace episervo
