@@ -1,0 +1,91 @@
+#include "episervo/io/run_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+#include "episervo/io/run_writer.h"
+#include "episervo/io/scenario_yaml.h"
+#include "episervo/io/yaml_strict.h"
+#include "episervo/sim/scenario.h"
+#include "episervo/sim/simulation.h"
+
+namespace episervo {
+namespace io {
+
+namespace {
+
+/// One-line progress bar on a terminal, redrawn at most every 0.1 s.
+class Progress {
+public:
+  Progress(bool enabled, long total) : enabled_(enabled && isatty(STDERR_FILENO)), total_(total) {}
+  void update(long done, double t) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done + 1 < total_ && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const int width = 30;
+    const double f = total_ > 0 ? static_cast<double>(done + 1) / static_cast<double>(total_) : 1.0;
+    const int filled = static_cast<int>(f * width);
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%  t = %.1f s", filled, "##############################",
+                 width - filled, "", static_cast<int>(f * 100.0), t);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_) std::fprintf(stderr, "\r%60s\r", "");
+  }
+
+private:
+  bool enabled_;
+  long total_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err, sim::RunSummary* summary_out) {
+  try {
+    const sim::Scenario scenario = loadScenario(options.scenario_path, options.overrides);
+    const std::string out_dir =
+        options.out_dir.empty() ? (std::filesystem::path("out") / scenario.name).string() : options.out_dir;
+    AtomicOutputDir dir(out_dir);
+    saveScenario(scenario, dir.file("config.resolved.yaml"));
+
+    const auto start = std::chrono::steady_clock::now();
+    sim::Simulation simulation(scenario);
+    LogWriter log(dir.file("log.csv"));
+    Progress progress(options.progress, simulation.stepCount());
+    const sim::RunSummary summary = simulation.run([&](const sim::StepRecord& r) {
+      log.write(r);
+      progress.update(r.step, r.t);
+    });
+    log.close();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.finish();
+    writeTextFile(dir.file("summary.json"), summaryJson(summary, wall));
+    dir.commit();
+
+    out << scenario.name << ": " << (summary.converged ? "converged" : "did not converge")
+        << ", final (x, z, phi) = (" << summary.final_pose.x << " m, " << summary.final_pose.z << " m, "
+        << summary.final_pose.phi * 180.0 / M_PI << " deg), " << summary.steps << " steps in " << wall
+        << " s -> " << dir.finalPath() << "\n";
+    if (summary_out) *summary_out = summary;
+    return kExitOk;
+  } catch (const InputError& e) {
+    err << "episervo: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ConfigError& e) {
+    err << "episervo: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "episervo: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace io
+}  // namespace episervo
