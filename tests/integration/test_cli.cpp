@@ -1,0 +1,211 @@
+// The command line contract (DESIGN.md): `episervo run SCENARIO.yaml [--set K=V]... [--out DIR]`,
+// its output files, and exit status 2 with a message naming file, line and key for bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout + stderr
+};
+
+Result runEpiservo(const std::string& args) {
+  const std::string cmd = std::string(EPISERVO_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) r.output.append(buf, n);
+  const int st = pclose(pipe);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("episervo_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string out() const { return (dir_ / "out").string(); }
+  fs::path dir_;
+};
+
+const char* kGood =
+    "name: cli_case\n"
+    "robot:\n"
+    "  initial_pose: [-3, -8, -30]\n"
+    "sim:\n"
+    "  dt_s: 0.01\n"
+    "  duration_s: 20.0\n";
+
+std::vector<std::string> csvHeader(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> cols;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) cols.push_back(c);
+  return cols;
+}
+
+TEST_F(Cli, RunWritesTheThreeFilesOfTheContract) {
+  const Result r = runEpiservo("run " + write("s.yaml", kGood) + " --out " + out());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(out()) / "config.resolved.yaml"));
+  const auto cols = csvHeader(out() + "/log.csv");
+  for (const char* c : {"t_s", "x_m", "z_m", "phi_rad", "ecx_px", "etx_px", "ecx_ref_px", "etx_ref_px", "v_mps",
+                        "w_radps", "law"})
+    EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
+  // One row per control period, t = 0 .. 20 s at 10 ms: 2001 rows + header.
+  std::ifstream in(out() + "/log.csv");
+  long lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  EXPECT_EQ(lines, 2002);
+  std::ifstream js(out() + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  for (const char* k : {"scenario", "converged", "final", "mse_xi_c_px2", "mse_xi_t_px2", "max_abs_v_mps",
+                        "max_abs_w_radps", "bounded_law_fraction", "law_switches", "passed_target", "steps",
+                        "wall_time_s"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["scenario"], "cli_case");
+  EXPECT_EQ(j["steps"], 2001);
+  EXPECT_TRUE(j["final"].contains("phi_deg"));
+  // No temporary directory left beside the output.
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST_F(Cli, ResolvedConfigReproducesTheRun) {
+  ASSERT_EQ(runEpiservo("run " + write("s.yaml", kGood) + " --set robot.initial_pose=[7,-18,9] --out " + out()).status, 0);
+  const std::string again = (dir_ / "again").string();
+  const Result r = runEpiservo("run " + out() + "/config.resolved.yaml --out " + again);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream a(out() + "/log.csv"), b(again + "/log.csv");
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str());
+}
+
+TEST_F(Cli, SetOverridesTheInitialPose) {
+  const Result r = runEpiservo("run " + write("s.yaml", kGood) + " --set robot.initial_pose=[7,-18,9] --set sim.duration_s=1 --out " + out());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out() + "/log.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(row.rfind("0,0,7,-18,", 0), 0u) << row;
+}
+
+struct BadCase {
+  const char* name;
+  std::string yaml;       // scenario text
+  std::string extra;      // extra arguments
+  const char* key;        // must appear in the message
+  const char* line;       // ":LINE:" expected in the message (nullptr: not checked)
+};
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(CliBadInput, ExitsWithStatus2AndNamesTheKey) {
+  const BadCase& c = GetParam();
+  const std::string path = write("bad.yaml", c.yaml);
+  const Result r = runEpiservo("run " + path + " " + c.extra + " --out " + out());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(c.key), std::string::npos) << r.output;
+  if (c.line) {
+    EXPECT_NE(r.output.find(c.line), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out())) << "nothing may be written for bad input";
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+}
+
+const BadCase kBad[] = {
+    {"unknown_key", "robot:\n  initial_pose: [-3, -8, -30]\n  max_speed: 1\n", "", "robot.max_speed", ":3:"},
+    {"wrong_type", "controller:\n  kc: fast\n", "", "controller.kc", ":2:"},
+    {"nan", "sim:\n  dt_s: .nan\n", "", "sim.dt_s", ":2:"},
+    {"infinity", "camera:\n  noise_px: .inf\n", "", "camera.noise_px", ":2:"},
+    {"negative_gain", "controller:\n  T_s: 100\n  kt_sm: -2\n", "", "controller.kt_sm", ":3:"},
+    {"zero_T", "controller:\n  T_s: 0\n", "", "controller.T_s", ":2:"},
+    {"zero_dt", "sim:\n  dt_s: 0\n", "", "sim.dt_s", ":2:"},
+    {"negative_dt", "sim:\n  dt_s: -0.01\n", "", "sim.dt_s", ":2:"},
+    {"pose_at_target", "robot:\n  initial_pose: [0, 0, 0]\n", "", "robot.initial_pose", ":2:"},
+    {"pose_in_front", "robot:\n  initial_pose: [1, 3, 0]\n", "", "robot.initial_pose", ":2:"},
+    {"duplicate_key", "controller:\n  kc: 0.4\n  kc: 0.5\n", "", "controller.kc", ":3:"},
+    {"set_missing_key", "name: x\n", "--set controller.gain=3", "controller.gain", nullptr},
+    {"set_wrong_type", "name: x\n", "--set sim.dt_s=abc", "sim.dt_s", nullptr},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cases, CliBadInput, ::testing::ValuesIn(kBad),
+                         [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+TEST_F(Cli, MissingScenarioFileIsBadInput) {
+  const Result r = runEpiservo("run " + (dir_ / "nope.yaml").string() + " --out " + out());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("nope.yaml"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, BadArgumentsAreBadInput) {
+  EXPECT_EQ(runEpiservo("run").status, 2);
+  EXPECT_EQ(runEpiservo("fly").status, 2);
+  EXPECT_EQ(runEpiservo("run " + write("s.yaml", kGood) + " --bogus").status, 2);
+  EXPECT_EQ(runEpiservo("--help").status, 0);
+}
+
+TEST_F(Cli, UnwritableOutputDirectoryIsBadInput) {
+  const std::string file = write("plainfile", "x");
+  const Result r = runEpiservo("run " + write("s.yaml", kGood) + " --out " + file + "/sub");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, KeysListsEveryDesignKey) {
+  const Result r = runEpiservo("keys");
+  ASSERT_EQ(r.status, 0);
+  for (const char* k : {"robot.initial_pose", "robot.max_v_mps", "robot.max_w_radps", "camera.focal_mm", "camera.pixel_mm",
+                        "camera.image_size_px", "camera.noise_px", "scene", "epipoles.source", "epipoles.estimator",
+                        "controller.focal_mm", "controller.d_m", "controller.T_s", "controller.Th_rad", "controller.kc",
+                        "controller.kt", "controller.kc_sm", "controller.kt_sm", "controller.M", "controller.N",
+                        "sim.dt_s", "sim.duration_s", "sim.seed"})
+    EXPECT_NE(r.output.find(std::string("`") + k + "`"), std::string::npos) << k;
+}
+
+TEST_F(Cli, EveryShippedScenarioRunsAndConverges) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(EPISERVO_SOURCE_DIR) / "config" / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    const std::string o = (dir_ / e.path().stem()).string();
+    const Result r = runEpiservo("run " + e.path().string() + " --out " + o);
+    ASSERT_EQ(r.status, 0) << e.path() << "\n" << r.output;
+    std::ifstream js(o + "/summary.json");
+    const nlohmann::json j = nlohmann::json::parse(js);
+    EXPECT_TRUE(j["converged"].get<bool>()) << e.path();
+    EXPECT_FALSE(j["passed_target"].get<bool>()) << e.path();
+  }
+  EXPECT_GE(n, 11);
+}
+
+}  // namespace
