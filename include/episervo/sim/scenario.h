@@ -73,8 +73,7 @@ struct ControllerConfig {
   double M = 0.5;         ///< bounded-law translational gain M of (15) [m/s]
   double N = 0.4;         ///< bounded-law angular gain N of (15) [rad/s]
   double singular_ecx_px = 100.0;  ///< amplitude of e_cx^d(0) when starting within T_h of the singularity [px]
-  double boundary_layer_px = 2.0;  ///< width of the boundary layer that replaces sign() once t > T_s [px], >= 0
-  double goal_tolerance_px = 0.5;  ///< end-game: both |epipoles| below this after T_s -> stop [px], > 0
+  double boundary_layer_px = 2.0;  ///< Phi_0: minimum boundary-layer width of the terminal phase [px], >= 0
 };
 
 struct SimConfig {

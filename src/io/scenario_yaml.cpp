@@ -1,0 +1,475 @@
+/// \file scenario_yaml.cpp
+/// \brief The scenario key table and the strict scenario loader/writer.
+///
+/// keyTable() is the single list of scenario keys. Adding a field to sim::Scenario
+/// means adding one line there: name, accessor, unit, description. Reading,
+/// writing, unknown-key detection and the documentation all follow from it.
+
+#include "episervo/io/scenario_yaml.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace episervo {
+namespace io {
+
+namespace {
+
+namespace fs = std::filesystem;
+using sim::Scenario;
+
+// ---------------------------------------------------------------------------
+// Codecs: how a field type is read from and written to YAML.
+
+std::vector<std::pair<std::string, sim::EpipolesConfig::Source>> enumNames(sim::EpipolesConfig::Source) {
+  using S = sim::EpipolesConfig::Source;
+  return {{"analytic", S::Analytic}, {"estimated", S::Estimated}};
+}
+
+std::vector<std::pair<std::string, sim::EpipolesConfig::Estimator>> enumNames(sim::EpipolesConfig::Estimator) {
+  using E = sim::EpipolesConfig::Estimator;
+  return {{"fm_8point", E::Fm8Point},
+          {"fm_ransac", E::FmRansac},
+          {"usac_magsac", E::UsacMagsac},
+          {"usac_accurate", E::UsacAccurate},
+          {"essential", E::Essential}};
+}
+
+std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
+  using I = sim::OutputConfig::Images;
+  return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
+}
+
+template <class T, class Enable = void>
+struct Codec;
+
+template <>
+struct Codec<double> {
+  static double read(const YamlValue& v, const Location& at) { return readNumber(v, at); }
+  static std::string write(double x) { return formatNumber(x); }
+};
+
+template <>
+struct Codec<int> {
+  static int read(const YamlValue& v, const Location& at) { return readInt(v, at); }
+  static std::string write(int x) { return std::to_string(x); }
+};
+
+template <>
+struct Codec<std::uint64_t> {
+  static std::uint64_t read(const YamlValue& v, const Location& at) { return readUnsigned(v, at); }
+  static std::string write(std::uint64_t x) { return std::to_string(x); }
+};
+
+template <>
+struct Codec<bool> {
+  static bool read(const YamlValue& v, const Location& at) { return readBool(v, at); }
+  static std::string write(bool x) { return x ? "true" : "false"; }
+};
+
+template <>
+struct Codec<std::string> {
+  static std::string read(const YamlValue& v, const Location& at) { return readString(v, at); }
+  static std::string write(const std::string& x) { return quoteString(x); }
+};
+
+template <>
+struct Codec<std::array<int, 2>> {
+  static std::array<int, 2> read(const YamlValue& v, const Location& at) {
+    const std::vector<int> values = readInts(v, at, 2, "[width, height]");
+    return {values[0], values[1]};
+  }
+  static std::string write(const std::array<int, 2>& x) {
+    return "[" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + "]";
+  }
+};
+
+/// phi in degrees such that `degrees * kDegToRad == phi` exactly, with the shortest text.
+std::string degreesText(double phi) {
+  const double guess = phi / sim::kDegToRad;
+  std::string best;
+  double candidate = guess;
+  for (int step = 0; step < 4; ++step) candidate = std::nextafter(candidate, -HUGE_VAL);
+  for (int step = 0; step < 9; ++step, candidate = std::nextafter(candidate, HUGE_VAL)) {
+    if (candidate * sim::kDegToRad != phi) continue;
+    const std::string text = formatNumber(candidate);
+    if (best.empty() || text.size() < best.size()) best = text;
+  }
+  return best.empty() ? formatNumber(guess) : best;
+}
+
+/// `robot.initial_pose`: [x_m, z_m, phi_deg] in YAML, radians in the struct.
+template <>
+struct Codec<geometry::Pose2> {
+  static geometry::Pose2 read(const YamlValue& v, const Location& at) {
+    const std::vector<double> values = readNumbers(v, at, 3, "[x_m, z_m, phi_deg]");
+    return geometry::Pose2{values[0], values[1], values[2] * sim::kDegToRad};
+  }
+  static std::string write(const geometry::Pose2& p) {
+    return "[" + formatNumber(p.x) + ", " + formatNumber(p.z) + ", " + degreesText(p.phi) + "]";
+  }
+};
+
+template <class E>
+struct Codec<E, std::enable_if_t<std::is_enum_v<E>>> {
+  static E read(const YamlValue& v, const Location& at) {
+    const auto names = enumNames(E{});
+    std::vector<std::string> texts;
+    for (const auto& entry : names) texts.push_back(entry.first);
+    return names[readChoice(v, at, texts)].second;
+  }
+  static std::string write(E e) {
+    for (const auto& entry : enumNames(E{})) {
+      if (entry.second == e) return entry.first;
+    }
+    return "invalid";
+  }
+};
+
+/// `a|b|c` of the names of enum E, for descriptions.
+template <class E>
+std::string choices() {
+  std::string text;
+  for (const auto& entry : enumNames(E{})) text += (text.empty() ? "" : "|") + entry.first;
+  return text;
+}
+
+// ---------------------------------------------------------------------------
+// The key table.
+
+struct KeyDef {
+  std::string name;
+  std::string unit;
+  std::string description;
+  std::function<void(Scenario&, const YamlValue&, const Location&)> read;
+  std::function<std::string(const Scenario&)> write;
+  std::string default_doc;  ///< overrides the written default in the docs, if not empty
+};
+
+/// One key. \p access maps a (const or not) Scenario to a reference to the field,
+/// e.g. `[](auto& s) -> auto& { return s.controller.kc; }`; the field's type picks the codec.
+template <class Access>
+KeyDef key(std::string name, Access access, std::string unit, std::string description,
+           std::string default_doc = "") {
+  using T = std::decay_t<decltype(access(std::declval<Scenario&>()))>;
+  KeyDef def;
+  def.name = std::move(name);
+  def.unit = std::move(unit);
+  def.description = std::move(description);
+  def.read = [access](Scenario& s, const YamlValue& v, const Location& at) { access(s) = Codec<T>::read(v, at); };
+  def.write = [access](const Scenario& s) { return Codec<T>::write(access(s)); };
+  def.default_doc = std::move(default_doc);
+  return def;
+}
+
+using Source = sim::EpipolesConfig::Source;
+using Estimator = sim::EpipolesConfig::Estimator;
+using Images = sim::OutputConfig::Images;
+
+/// Every scenario key, grouped by section (a section's keys must be contiguous).
+std::vector<KeyDef> keyTable() {
+  // clang-format off
+  return {
+    key("name", [](auto& s) -> auto& { return s.name; }, "-", "free text, for logs and the summary", "(the file's stem)"),
+    key("scene", [](auto& s) -> auto& { return s.scene; }, "-", "scene file (landmarks, textured geometry), relative to the scenario file; empty: none"),
+
+    key("robot.initial_pose", [](auto& s) -> auto& { return s.robot.initial_pose; }, "[m, m, deg]", "initial pose [x_m, z_m, phi_deg]; z < 0 (behind the target), |phi| < 90"),
+    key("robot.max_v_mps", [](auto& s) -> auto& { return s.robot.max_v_mps; }, "m/s", "|v| saturation (actuator limit), > 0"),
+    key("robot.max_w_radps", [](auto& s) -> auto& { return s.robot.max_w_radps; }, "rad/s", "|w| saturation (actuator limit), > 0"),
+
+    key("camera.focal_mm", [](auto& s) -> auto& { return s.camera.focal_mm; }, "mm", "true focal length; alpha_x = focal_mm / pixel_mm"),
+    key("camera.pixel_mm", [](auto& s) -> auto& { return s.camera.pixel_mm; }, "mm", "true pixel size (square pixels)"),
+    key("camera.image_size_px", [](auto& s) -> auto& { return s.camera.image_size_px; }, "[px, px]", "image [width, height]; principal point at the centre"),
+    key("camera.noise_px", [](auto& s) -> auto& { return s.camera.noise_px; }, "px", "std. dev. of Gaussian noise on image points, >= 0"),
+    key("camera.outlier_ratio", [](auto& s) -> auto& { return s.camera.outlier_ratio; }, "1", "fraction of correspondences replaced by random image points, in [0, 1)"),
+    key("camera.rate_hz", [](auto& s) -> auto& { return s.camera.rate_hz; }, "Hz", "camera frame rate; estimated epipoles are refreshed at this rate"),
+
+    key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
+    key("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator; }, "-", "estimator of estimated epipoles: " + choices<Estimator>()),
+    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
+    key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
+    key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
+
+    key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
+    key("controller.d_m", [](auto& s) -> auto& { return s.controller.d_m; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),
+    key("controller.T_s", [](auto& s) -> auto& { return s.controller.T_s; }, "s", "time to drive the epipoles to zero, T in (18), > 0"),
+    key("controller.Th_rad", [](auto& s) -> auto& { return s.controller.Th_rad; }, "rad", "switching threshold T_h of Proposition 1, in (0, pi/2)"),
+    key("controller.kc", [](auto& s) -> auto& { return s.controller.kc; }, "1/s", "pole-placement gain k_c of (13), > 0"),
+    key("controller.kt", [](auto& s) -> auto& { return s.controller.kt; }, "1/s", "pole-placement gain k_t of (13), > 0"),
+    key("controller.kc_sm", [](auto& s) -> auto& { return s.controller.kc_sm; }, "px/s", "switching gain k_c^sm of (12), > 0"),
+    key("controller.kt_sm", [](auto& s) -> auto& { return s.controller.kt_sm; }, "px/s", "switching gain k_t^sm of (12), > 0"),
+    key("controller.M", [](auto& s) -> auto& { return s.controller.M; }, "m/s", "bounded-law translational gain M of (15), > 0"),
+    key("controller.N", [](auto& s) -> auto& { return s.controller.N; }, "rad/s", "bounded-law angular gain N of (15), > 0"),
+    key("controller.singular_ecx_px", [](auto& s) -> auto& { return s.controller.singular_ecx_px; }, "px", "amplitude of e_cx^d(0) when starting within T_h of the singularity, >= 0"),
+    key("controller.boundary_layer_px", [](auto& s) -> auto& { return s.controller.boundary_layer_px; }, "px", "minimum boundary-layer width Phi_0 of the terminal phase's rotation, >= 0"),
+
+    key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
+    key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),
+    key("sim.seed", [](auto& s) -> auto& { return s.sim.seed; }, "-", "seed of all randomness in the run, a non-negative integer"),
+    key("sim.converged_x_m", [](auto& s) -> auto& { return s.sim.converged_x_m; }, "m", "summary: converged if |x_final| <= this (and the phi and target conditions), > 0"),
+    key("sim.converged_phi_deg", [](auto& s) -> auto& { return s.sim.converged_phi_deg; }, "deg", "summary: converged if |phi_final| <= this, > 0"),
+    key("sim.passed_target_m", [](auto& s) -> auto& { return s.sim.passed_target_m; }, "m", "summary: passed_target if z ever exceeds this, >= 0"),
+
+    key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
+    key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
+    key("output.video", [](auto& s) -> auto& { return s.output.video; }, "-", "with images on: also write video.mp4"),
+    key("output.plots", [](auto& s) -> auto& { return s.output.plots; }, "-", "write per-run plots (gnuplot)"),
+  };
+  // clang-format on
+}
+
+// ---------------------------------------------------------------------------
+// Loading.
+
+constexpr const char* kSetFile = "--set";
+
+/// Where a key got its value.
+struct Origin {
+  std::string file;
+  int line = 0;
+};
+
+bool startsWith(const std::string& text, const std::string& prefix) {
+  return text.size() >= prefix.size() && text.compare(0, prefix.size(), prefix) == 0;
+}
+
+std::string trim(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+void forgetLines(YamlValue& value) {
+  value.line = 0;
+  for (auto& item : value.items) forgetLines(item);
+  for (auto& entry : value.entries) {
+    entry.key_line = 0;
+    forgetLines(entry.value);
+  }
+}
+
+std::string resolvePath(const std::string& raw, const fs::path& base) {
+  fs::path path(raw);
+  if (path.is_relative()) path = base / path;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  return (ec ? path : absolute).lexically_normal().string();
+}
+
+/// Applies YAML maps to a Scenario through the key table, remembering where each key was set.
+class ScenarioBuilder {
+public:
+  explicit ScenarioBuilder(std::vector<KeyDef> table) : table_(std::move(table)) {
+    for (const auto& def : table_) {
+      names_.push_back(def.name);
+      for (auto dot = def.name.find('.'); dot != std::string::npos; dot = def.name.find('.', dot + 1)) {
+        const std::string section = def.name.substr(0, dot);
+        if (std::find(sections_.begin(), sections_.end(), section) == sections_.end()) sections_.push_back(section);
+      }
+    }
+  }
+
+  Scenario& scenario() { return scenario_; }
+  const std::map<std::string, Origin>& origins() const { return origins_; }
+
+  /// Applies the map \p value found at \p where (the document root has an empty key).
+  void apply(const YamlValue& value, const Location& where) {
+    if (value.kind == YamlValue::Kind::Null) return;
+    if (value.kind != YamlValue::Kind::Map) {
+      fail(where, where.key.empty() ? "expected a map of scenario keys, got " + describe(value)
+                                    : "expected a map of `" + where.key + ".*` keys, got " + describe(value));
+    }
+    for (const auto& entry : value.entries) {
+      const Location at = where.child(entry.key, entry.key_line);
+      if (const KeyDef* def = find(at.key)) {
+        const auto previous = origins_.find(at.key);
+        if (previous != origins_.end() && previous->second.file == at.file && at.file != kSetFile) {
+          fail(at, "duplicate key (first given on line " + std::to_string(previous->second.line) + ")");
+        }
+        def->read(scenario_, entry.value, at);
+        origins_[at.key] = Origin{at.file, at.line};
+      } else if (isSection(at.key)) {
+        apply(entry.value, at);
+      } else {
+        std::vector<std::string> candidates = names_;
+        candidates.insert(candidates.end(), sections_.begin(), sections_.end());
+        fail(at, unknownKeyMessage(at.key, candidates, childrenOf(where.key)));
+      }
+    }
+  }
+
+  /// Applies one `KEY=VALUE` override.
+  void applyOverride(const std::string& text) {
+    const auto equals = text.find('=');
+    if (equals == std::string::npos) {
+      throw InputError(kSetFile, 0, trim(text), "expected KEY=VALUE, got `" + text + "`");
+    }
+    const std::string name = trim(text.substr(0, equals));
+    if (name.empty()) throw InputError(kSetFile, 0, "", "expected KEY=VALUE with a dotted key, got `" + text + "`");
+    const std::string context = " (in `--set " + text + "`)";
+    try {
+      YamlValue value = parseYamlString(text.substr(equals + 1), kSetFile);
+      forgetLines(value);
+      YamlValue root;
+      root.kind = YamlValue::Kind::Map;
+      root.entries.push_back(YamlEntry{name, 0, std::move(value)});
+      apply(root, Location{kSetFile, "", 0});
+    } catch (const InputError& e) {
+      throw InputError(kSetFile, 0, e.key().empty() ? name : e.key(), e.message() + context);
+    }
+  }
+
+private:
+  const KeyDef* find(const std::string& name) const {
+    for (const auto& def : table_) {
+      if (def.name == name) return &def;
+    }
+    return nullptr;
+  }
+
+  bool isSection(const std::string& name) const {
+    return std::find(sections_.begin(), sections_.end(), name) != sections_.end();
+  }
+
+  /// The names directly below \p parent, for "expected one of" messages.
+  std::vector<std::string> childrenOf(const std::string& parent) const {
+    std::vector<std::string> children;
+    const std::string prefix = parent.empty() ? "" : parent + ".";
+    for (const auto& def : table_) {
+      if (!startsWith(def.name, prefix)) continue;
+      const std::string rest = def.name.substr(prefix.size());
+      const std::string child = rest.substr(0, rest.find('.'));
+      if (std::find(children.begin(), children.end(), child) == children.end()) children.push_back(child);
+    }
+    return children;
+  }
+
+  std::vector<KeyDef> table_;
+  std::vector<std::string> names_;
+  std::vector<std::string> sections_;
+  Scenario scenario_;
+  std::map<std::string, Origin> origins_;
+};
+
+}  // namespace
+
+sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  ScenarioBuilder builder(keyTable());
+  Scenario& scenario = builder.scenario();
+  scenario.name = fs::path(path).stem().string();
+
+  const YamlValue document = parseYamlFile(path);
+  builder.apply(document, Location{path, "", document.line});
+  const auto sceneSetBy = [&]() -> const Origin* {
+    const auto it = builder.origins().find("scene");
+    return it == builder.origins().end() ? nullptr : &it->second;
+  };
+  if (sceneSetBy() != nullptr && !scenario.scene.empty()) {
+    scenario.scene = resolvePath(scenario.scene, fs::path(path).parent_path());
+  }
+
+  for (const auto& text : overrides) builder.applyOverride(text);
+  const Origin* scene_origin = sceneSetBy();
+  if (scene_origin != nullptr && scene_origin->file == kSetFile && !scenario.scene.empty()) {
+    scenario.scene = resolvePath(scenario.scene, fs::current_path());
+  }
+  if (!scenario.scene.empty()) {
+    std::error_code ec;
+    if (!fs::is_regular_file(scenario.scene, ec)) {
+      const Origin where = scene_origin != nullptr ? *scene_origin : Origin{path, 0};
+      throw InputError(where.file, where.line, "scene", "scene file not found: " + scenario.scene);
+    }
+  }
+
+  try {
+    scenario.validate();
+  } catch (const ConfigError& e) {
+    const auto it = builder.origins().find(e.key());
+    if (it != builder.origins().end()) throw InputError(it->second.file, it->second.line, e.key(), e.message());
+    throw InputError(path, 0, e.key(), e.message() + " (the default value; set `" + e.key() +
+                                           "` in the file or with --set)");
+  }
+  return scenario;
+}
+
+std::string resolvedScenarioYaml(const sim::Scenario& scenario) {
+  std::string out =
+      "# episervo scenario, resolved: every key with the value used, defaults included.\n"
+      "# Units are in the key names and in the comments.\n";
+  std::string section;
+  for (const auto& def : keyTable()) {
+    const auto dot = def.name.find('.');
+    const std::string key_section = dot == std::string::npos ? "" : def.name.substr(0, dot);
+    const std::string leaf = dot == std::string::npos ? def.name : def.name.substr(dot + 1);
+    if (key_section != section) {
+      section = key_section;
+      if (!section.empty()) out += section + ":\n";
+    }
+    std::string line = (section.empty() ? "" : "  ") + leaf + ": " + def.write(scenario);
+    if (line.size() < 38) line.resize(38, ' ');
+    line += "  # ";
+    if (def.unit != "-") line += (def.unit.front() == '[' ? def.unit : "[" + def.unit + "]") + " ";
+    out += line + def.description + "\n";
+  }
+  return out;
+}
+
+void saveScenario(const sim::Scenario& scenario, const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot open for writing");
+    out << resolvedScenarioYaml(scenario);
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(temporary, ec);
+      throw std::runtime_error(path + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    throw std::runtime_error(path + ": cannot write (" + ec.message() + ")");
+  }
+}
+
+std::vector<KeyDoc> scenarioKeyDocs() {
+  const Scenario defaults;
+  std::vector<KeyDoc> docs;
+  for (const auto& def : keyTable()) {
+    docs.push_back(KeyDoc{def.name, def.default_doc.empty() ? def.write(defaults) : def.default_doc, def.unit,
+                          def.description});
+  }
+  return docs;
+}
+
+std::string scenarioKeysMarkdown() {
+  std::string out = "| key | default | unit | meaning |\n|---|---|---|---|\n";
+  for (const auto& doc : scenarioKeyDocs()) {
+    std::string description = doc.description;
+    for (std::size_t i = description.find('|'); i != std::string::npos; i = description.find('|', i + 2)) {
+      description.replace(i, 1, "\\|");
+    }
+    const bool literal = doc.default_value.empty() || doc.default_value.front() != '(';
+    const std::string value = literal ? "`" + doc.default_value + "`" : doc.default_value;
+    out += "| `" + doc.name + "` | " + value + " | " + doc.unit + " | " + description + " |\n";
+  }
+  return out;
+}
+
+}  // namespace io
+}  // namespace episervo

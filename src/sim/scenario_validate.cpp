@@ -1,0 +1,123 @@
+/// \file scenario_validate.cpp
+/// \brief Scenario::validate(): range and consistency checks, no file I/O.
+///
+/// Each failure is a ConfigError whose key is the dotted YAML name of the field,
+/// so the loader (io/scenario_yaml.cpp) can point at the file and line.
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "episervo/sim/scenario.h"
+
+namespace episervo {
+namespace sim {
+
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+
+std::string show(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+void requireFinite(const char* key, double value) {
+  if (!std::isfinite(value)) throw ConfigError(key, "expected a finite number, got " + show(value));
+}
+
+void requirePositive(const char* key, double value) {
+  requireFinite(key, value);
+  if (!(value > 0.0)) throw ConfigError(key, "expected a number > 0, got " + show(value));
+}
+
+void requireNonNegative(const char* key, double value) {
+  requireFinite(key, value);
+  if (!(value >= 0.0)) throw ConfigError(key, "expected a number >= 0, got " + show(value));
+}
+
+}  // namespace
+
+void Scenario::validate() const {
+  // robot
+  const geometry::Pose2& pose = robot.initial_pose;
+  requireFinite("robot.initial_pose", pose.x);
+  requireFinite("robot.initial_pose", pose.z);
+  requireFinite("robot.initial_pose", pose.phi);
+  if (!(pose.z < 0.0)) {
+    throw ConfigError("robot.initial_pose",
+                      "the robot must start behind the target camera (z < 0), got z = " + show(pose.z) + " m");
+  }
+  // A small tolerance so that 90 deg, converted to radians, is refused too.
+  if (!(std::abs(pose.phi) < kHalfPi - 1e-12)) {
+    throw ConfigError("robot.initial_pose", "expected |phi| < 90 deg (the target would be out of view), got phi = " +
+                                                show(pose.phi / kDegToRad) + " deg");
+  }
+  requirePositive("robot.max_v_mps", robot.max_v_mps);
+  requirePositive("robot.max_w_radps", robot.max_w_radps);
+
+  // camera
+  requirePositive("camera.focal_mm", camera.focal_mm);
+  requirePositive("camera.pixel_mm", camera.pixel_mm);
+  if (camera.image_size_px[0] <= 0 || camera.image_size_px[1] <= 0) {
+    throw ConfigError("camera.image_size_px", "expected [width, height] both > 0, got [" +
+                                                  std::to_string(camera.image_size_px[0]) + ", " +
+                                                  std::to_string(camera.image_size_px[1]) + "]");
+  }
+  requireNonNegative("camera.noise_px", camera.noise_px);
+  requireFinite("camera.outlier_ratio", camera.outlier_ratio);
+  if (!(camera.outlier_ratio >= 0.0 && camera.outlier_ratio < 1.0)) {
+    throw ConfigError("camera.outlier_ratio", "expected a number in [0, 1), got " + show(camera.outlier_ratio));
+  }
+  requirePositive("camera.rate_hz", camera.rate_hz);
+
+  // epipoles
+  requirePositive("epipoles.ransac_threshold_px", epipoles.ransac_threshold_px);
+  requireFinite("epipoles.confidence", epipoles.confidence);
+  if (!(epipoles.confidence > 0.0 && epipoles.confidence < 1.0)) {
+    throw ConfigError("epipoles.confidence", "expected a number in (0, 1), got " + show(epipoles.confidence));
+  }
+  if (epipoles.min_points < 8) {
+    throw ConfigError("epipoles.min_points",
+                      "expected an integer >= 8 (eight correspondences at least), got " +
+                          std::to_string(epipoles.min_points));
+  }
+
+  // controller
+  requirePositive("controller.focal_mm", controller.focal_mm);
+  requirePositive("controller.d_m", controller.d_m);
+  requirePositive("controller.T_s", controller.T_s);
+  requireFinite("controller.Th_rad", controller.Th_rad);
+  if (!(controller.Th_rad > 0.0 && controller.Th_rad < kHalfPi)) {
+    throw ConfigError("controller.Th_rad", "expected a number in (0, pi/2), got " + show(controller.Th_rad));
+  }
+  requirePositive("controller.kc", controller.kc);
+  requirePositive("controller.kt", controller.kt);
+  requirePositive("controller.kc_sm", controller.kc_sm);
+  requirePositive("controller.kt_sm", controller.kt_sm);
+  requirePositive("controller.M", controller.M);
+  requirePositive("controller.N", controller.N);
+  requireNonNegative("controller.singular_ecx_px", controller.singular_ecx_px);
+  requireNonNegative("controller.boundary_layer_px", controller.boundary_layer_px);
+
+  // sim
+  requirePositive("sim.duration_s", sim.duration_s);
+  requirePositive("sim.dt_s", sim.dt_s);
+  requirePositive("sim.converged_x_m", sim.converged_x_m);
+  requirePositive("sim.converged_phi_deg", sim.converged_phi_deg);
+  requireNonNegative("sim.passed_target_m", sim.passed_target_m);
+  if (sim.dt_s > sim.duration_s) {
+    throw ConfigError("sim.dt_s", "expected at most sim.duration_s = " + show(sim.duration_s) + " s, got " +
+                                      show(sim.dt_s));
+  }
+
+  // output
+  if (output.images_every_n < 1) {
+    throw ConfigError("output.images_every_n",
+                      "expected an integer >= 1, got " + std::to_string(output.images_every_n));
+  }
+}
+
+}  // namespace sim
+}  // namespace episervo

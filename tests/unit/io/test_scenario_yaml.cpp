@@ -1,0 +1,513 @@
+// Scenario loader: bad fixtures (key and line), overrides, round trip, key table, validate().
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "episervo/io/scenario_yaml.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace io = episervo::io;
+namespace sim = episervo::sim;
+using io::InputError;
+
+std::string dataPath(const std::string& relative) {
+  return std::string(EPISERVO_SOURCE_DIR) + "/tests/data/" + relative;
+}
+
+/// The InputError thrown by \p function; fails the test if none is thrown.
+template <class Function>
+InputError errorOf(Function function) {
+  try {
+    function();
+  } catch (const InputError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not an InputError: " << e.what();
+    return InputError("", -1, "", "");
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return InputError("", -1, "", "");
+}
+
+/// Field-by-field equality (exact: a round trip must not lose a bit).
+void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.scene, b.scene);
+  EXPECT_EQ(a.robot.initial_pose.x, b.robot.initial_pose.x);
+  EXPECT_EQ(a.robot.initial_pose.z, b.robot.initial_pose.z);
+  EXPECT_EQ(a.robot.initial_pose.phi, b.robot.initial_pose.phi);
+  EXPECT_EQ(a.robot.max_v_mps, b.robot.max_v_mps);
+  EXPECT_EQ(a.robot.max_w_radps, b.robot.max_w_radps);
+  EXPECT_EQ(a.camera.focal_mm, b.camera.focal_mm);
+  EXPECT_EQ(a.camera.pixel_mm, b.camera.pixel_mm);
+  EXPECT_EQ(a.camera.image_size_px, b.camera.image_size_px);
+  EXPECT_EQ(a.camera.noise_px, b.camera.noise_px);
+  EXPECT_EQ(a.camera.outlier_ratio, b.camera.outlier_ratio);
+  EXPECT_EQ(a.camera.rate_hz, b.camera.rate_hz);
+  EXPECT_EQ(a.epipoles.source, b.epipoles.source);
+  EXPECT_EQ(a.epipoles.estimator, b.epipoles.estimator);
+  EXPECT_EQ(a.epipoles.ransac_threshold_px, b.epipoles.ransac_threshold_px);
+  EXPECT_EQ(a.epipoles.confidence, b.epipoles.confidence);
+  EXPECT_EQ(a.epipoles.min_points, b.epipoles.min_points);
+  EXPECT_EQ(a.controller.focal_mm, b.controller.focal_mm);
+  EXPECT_EQ(a.controller.d_m, b.controller.d_m);
+  EXPECT_EQ(a.controller.T_s, b.controller.T_s);
+  EXPECT_EQ(a.controller.Th_rad, b.controller.Th_rad);
+  EXPECT_EQ(a.controller.kc, b.controller.kc);
+  EXPECT_EQ(a.controller.kt, b.controller.kt);
+  EXPECT_EQ(a.controller.kc_sm, b.controller.kc_sm);
+  EXPECT_EQ(a.controller.kt_sm, b.controller.kt_sm);
+  EXPECT_EQ(a.controller.M, b.controller.M);
+  EXPECT_EQ(a.controller.N, b.controller.N);
+  EXPECT_EQ(a.controller.singular_ecx_px, b.controller.singular_ecx_px);
+  EXPECT_EQ(a.controller.boundary_layer_px, b.controller.boundary_layer_px);
+  EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
+  EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
+  EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
+  EXPECT_EQ(a.sim.dt_s, b.sim.dt_s);
+  EXPECT_EQ(a.sim.duration_s, b.sim.duration_s);
+  EXPECT_EQ(a.sim.seed, b.sim.seed);
+  EXPECT_EQ(a.output.images, b.output.images);
+  EXPECT_EQ(a.output.images_every_n, b.output.images_every_n);
+  EXPECT_EQ(a.output.video, b.output.video);
+  EXPECT_EQ(a.output.plots, b.output.plots);
+  // Also catches fields added later to the key table but not to this list.
+  EXPECT_EQ(io::resolvedScenarioYaml(a), io::resolvedScenarioYaml(b));
+}
+
+/// A scratch file in the test's temporary directory.
+std::string scratchFile(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(testing::TempDir()) / "episervo_io_tests";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+// ---------------------------------------------------------------------------
+// Bad scenario files: each is refused with the right key and line.
+
+struct BadCase {
+  const char* fixture;   ///< file in tests/data/bad/
+  const char* key;       ///< expected InputError::key()
+  int line;              ///< expected InputError::line()
+  const char* contains;  ///< a fragment of the message
+};
+
+std::ostream& operator<<(std::ostream& out, const BadCase& c) { return out << c.fixture; }
+
+class BadScenario : public testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScenario, IsRefusedWithKeyAndLine) {
+  const BadCase& c = GetParam();
+  const std::string path = dataPath(std::string("bad/") + c.fixture);
+  const InputError e = errorOf([&] { io::loadScenario(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.key(), c.key);
+  EXPECT_EQ(e.line(), c.line);
+  EXPECT_NE(e.message().find(c.contains), std::string::npos) << e.what();
+  const std::string location = path + ":" + std::to_string(c.line) + ": " + (e.key().empty() ? "" : e.key() + ": ");
+  EXPECT_EQ(std::string(e.what()), location + e.message());
+}
+
+// clang-format off
+const BadCase kBadScenarios[] = {
+  // strict parsing
+  {"unknown_key.yaml",                 "robot.max_v",           4, "unknown key; did you mean `robot.max_v_mps`?"},
+  {"unknown_section.yaml",             "controler",             2, "did you mean `controller`?"},
+  {"unknown_key_wrong_section.yaml",   "camera.max_w_radps",    4, "did you mean `robot.max_w_radps`?"},
+  {"unknown_top_key.yaml",             "frobnicate",            4, "expected one of: name, scene, robot"},
+  {"wrong_type_string.yaml",           "controller.kc",         3, "expected a number, got \"fast\""},
+  {"wrong_type_quoted_number.yaml",    "camera.noise_px",       3, "expected a number, got the string \"1\""},
+  {"wrong_type_scalar_for_list.yaml",  "camera.image_size_px",  3, "expected a list of 2 integers [width, height], got 640"},
+  {"wrong_type_float_for_int.yaml",    "epipoles.min_points",   3, "expected an integer, got 8.5"},
+  {"wrong_type_negative_seed.yaml",    "sim.seed",              3, "expected a non-negative integer, got -1"},
+  {"wrong_type_bool.yaml",             "output.video",          3, "expected true or false"},
+  {"wrong_type_section.yaml",          "robot",                 2, "expected a map of `robot.*` keys"},
+  {"wrong_type_list_item.yaml",        "robot.initial_pose[1]", 3, "expected a number"},
+  {"duplicate_key.yaml",               "controller.kc",         5, "duplicate key (first given on line 3)"},
+  {"duplicate_section.yaml",           "camera",                6, "duplicate key (first given on line 2)"},
+  {"duplicate_flat_nested.yaml",       "controller.kc",         4, "duplicate key (first given on line 3)"},
+  {"nan.yaml",                         "controller.kt",         4, "NaN is not allowed"},
+  {"inf.yaml",                         "robot.max_v_mps",       3, "infinity is not allowed"},
+  {"inf_in_list.yaml",                 "robot.initial_pose[1]", 5, "infinity is not allowed"},
+  {"list_wrong_length.yaml",           "robot.initial_pose",    3, "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
+  {"bad_enum.yaml",                    "epipoles.source",       3, "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
+  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential"},
+  {"syntax_error.yaml",                "",                      4, "invalid YAML"},
+  {"not_a_map.yaml",                   "",                      2, "expected a map of scenario keys"},
+  {"two_documents.yaml",               "",                      4, "expected one YAML document"},
+  {"seed_overflow.yaml",               "sim.seed",              3, "out of range"},
+  {"missing_scene.yaml",               "scene",                 2, "scene file not found"},
+  // validate()
+  {"negative_gain.yaml",               "controller.kc_sm",      4, "expected a number > 0, got -10"},
+  {"negative_bounded_gain.yaml",       "controller.M",          2, "expected a number > 0, got -0.5"},
+  {"T_zero.yaml",                      "controller.T_s",        3, "expected a number > 0, got 0"},
+  {"dt_zero.yaml",                     "sim.dt_s",              4, "expected a number > 0, got 0"},
+  {"dt_negative.yaml",                 "sim.dt_s",              3, "expected a number > 0, got -0.01"},
+  {"dt_above_duration.yaml",           "sim.dt_s",              4, "expected at most sim.duration_s = 2 s, got 5"},
+  {"default_dt_above_duration.yaml",   "sim.dt_s",              0, "(the default value"},
+  {"Th_too_large.yaml",                "controller.Th_rad",     3, "expected a number in (0, pi/2), got 2"},
+  {"Th_zero.yaml",                     "controller.Th_rad",     3, "expected a number in (0, pi/2), got 0"},
+  {"image_size_zero.yaml",             "camera.image_size_px",  3, "got [640, 0]"},
+  {"pixel_zero.yaml",                  "camera.pixel_mm",       4, "expected a number > 0, got 0"},
+  {"focal_negative.yaml",              "camera.focal_mm",       3, "expected a number > 0, got -6"},
+  {"pose_at_target.yaml",              "robot.initial_pose",    4, "the robot must start behind the target camera (z < 0)"},
+  {"pose_in_front.yaml",               "robot.initial_pose",    3, "the robot must start behind the target camera (z < 0), got z = 5 m"},
+  {"pose_phi_90.yaml",                 "robot.initial_pose",    3, "the target would be out of view"},
+  {"noise_negative.yaml",              "camera.noise_px",       3, "expected a number >= 0, got -1"},
+  {"outlier_ratio_one.yaml",           "camera.outlier_ratio",  3, "expected a number in [0, 1), got 1"},
+  {"confidence_one.yaml",              "epipoles.confidence",   3, "expected a number in (0, 1), got 1"},
+  {"min_points_low.yaml",              "epipoles.min_points",   3, "expected an integer >= 8"},
+  {"images_every_n_zero.yaml",         "output.images_every_n", 4, "expected an integer >= 1, got 0"},
+  {"max_w_zero.yaml",                  "robot.max_w_radps",     3, "expected a number > 0, got 0"},
+  {"controller_d_zero.yaml",           "controller.d_m",        3, "expected a number > 0, got 0"},
+};
+// clang-format on
+
+std::string caseName(const testing::TestParamInfo<BadCase>& info) {
+  std::string name = info.param.fixture;
+  name = name.substr(0, name.find('.'));
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, BadScenario, testing::ValuesIn(kBadScenarios), caseName);
+
+TEST(LoadScenario, MissingFileIsAnInputError) {
+  const std::string path = dataPath("bad/this_file_does_not_exist.yaml");
+  const InputError e = errorOf([&] { io::loadScenario(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.line(), 0);
+  EXPECT_EQ(e.key(), "");
+  EXPECT_NE(e.message().find("no such file"), std::string::npos);
+}
+
+TEST(LoadScenario, DirectoryIsAnInputError) {
+  EXPECT_THROW(io::loadScenario(dataPath("good")), InputError);
+}
+
+// ---------------------------------------------------------------------------
+// Good files.
+
+TEST(LoadScenario, EmptyFileGivesTheDefaultsAndTheStemAsName) {
+  const sim::Scenario s = io::loadScenario(dataPath("good/scenario_empty.yaml"));
+  sim::Scenario expected;
+  expected.name = "scenario_empty";
+  expectSameScenario(s, expected);
+}
+
+TEST(LoadScenario, MinimalFileKeepsOtherDefaults) {
+  const sim::Scenario s = io::loadScenario(dataPath("good/scenario_minimal.yaml"));
+  EXPECT_EQ(s.name, "scenario_minimal");
+  EXPECT_EQ(s.sim.duration_s, 10.0);
+  EXPECT_EQ(s.robot.initial_pose.phi, -30.0 * sim::kDegToRad);
+  EXPECT_EQ(s.controller.kc, sim::ControllerConfig{}.kc);
+  EXPECT_TRUE(s.scene.empty());
+}
+
+TEST(LoadScenario, FlatDottedKeys) {
+  const sim::Scenario s = io::loadScenario(dataPath("good/scenario_flat.yaml"));
+  EXPECT_EQ(s.controller.kc, 0.45);
+  EXPECT_EQ(s.camera.noise_px, 0.5);
+  EXPECT_EQ(s.robot.max_v_mps, 1.0);
+}
+
+TEST(LoadScenario, FullFileSetsEveryKey) {
+  const sim::Scenario s = io::loadScenario(dataPath("good/scenario_full.yaml"));
+  EXPECT_EQ(s.name, "full fixture");
+  EXPECT_TRUE(fs::path(s.scene).is_absolute());
+  EXPECT_EQ(fs::path(s.scene), fs::path(dataPath("good/scene_full.yaml")).lexically_normal());
+  EXPECT_EQ(s.robot.initial_pose.x, 7.0);
+  EXPECT_EQ(s.robot.initial_pose.z, -18.0);
+  EXPECT_EQ(s.robot.initial_pose.phi, 9.0 * sim::kDegToRad);
+  EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{800, 600}));
+  EXPECT_EQ(s.epipoles.source, sim::EpipolesConfig::Source::Estimated);
+  EXPECT_EQ(s.epipoles.estimator, sim::EpipolesConfig::Estimator::UsacMagsac);
+  EXPECT_EQ(s.epipoles.min_points, 12);
+  EXPECT_EQ(s.sim.converged_x_m, 0.02);
+  EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
+  EXPECT_EQ(s.output.images, sim::OutputConfig::Images::EveryN);
+  EXPECT_EQ(s.output.images_every_n, 5);
+  EXPECT_FALSE(s.output.video);
+  EXPECT_TRUE(s.output.plots);
+
+  // Every key differs from its default in this fixture: resetting any one of them
+  // to its documented default changes the resolved YAML.
+  const std::string full = io::resolvedScenarioYaml(s);
+  for (const auto& doc : io::scenarioKeyDocs()) {
+    if (doc.name == "name") continue;  // documented as the file's stem
+    const sim::Scenario reset =
+        io::loadScenario(dataPath("good/scenario_full.yaml"), {doc.name + "=" + doc.default_value});
+    EXPECT_NE(io::resolvedScenarioYaml(reset), full) << doc.name;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Round trip of the resolved YAML.
+
+TEST(ResolvedYaml, RoundTripOfDefaults) {
+  sim::Scenario defaults;
+  const std::string path = scratchFile("defaults.resolved.yaml", io::resolvedScenarioYaml(defaults));
+  expectSameScenario(io::loadScenario(path), defaults);
+}
+
+TEST(ResolvedYaml, RoundTripOfTheFullFixture) {
+  const sim::Scenario original = io::loadScenario(dataPath("good/scenario_full.yaml"));
+  const std::string path = scratchFile("full.resolved.yaml", io::resolvedScenarioYaml(original));
+  expectSameScenario(io::loadScenario(path), original);
+}
+
+TEST(ResolvedYaml, RoundTripOfAwkwardValues) {
+  sim::Scenario s;
+  s.name = "quotes \" backslash \\ colon: # hash";
+  s.robot.initial_pose = {-0.1, -1.0 / 3.0, 0.1234567890123 * sim::kDegToRad};
+  s.controller.kc = 0.1 + 0.2;
+  s.controller.Th_rad = 1e-7;
+  s.camera.noise_px = 1.0 / 7.0;
+  s.sim.seed = 0;
+  const std::string path = scratchFile("awkward.resolved.yaml", io::resolvedScenarioYaml(s));
+  expectSameScenario(io::loadScenario(path), s);
+}
+
+TEST(ResolvedYaml, InitialPoseInDegreesRoundTripsExactly) {
+  for (int tenth = -899; tenth <= 899; tenth += 7) {
+    sim::Scenario s;
+    s.robot.initial_pose.phi = (tenth / 10.0) * sim::kDegToRad;
+    const std::string path = scratchFile("phi.resolved.yaml", io::resolvedScenarioYaml(s));
+    EXPECT_EQ(io::loadScenario(path).robot.initial_pose.phi, s.robot.initial_pose.phi) << tenth;
+  }
+  const std::string text = io::resolvedScenarioYaml(sim::Scenario{});
+  EXPECT_NE(text.find("initial_pose: [-3, -8, -30]"), std::string::npos) << text;
+}
+
+TEST(ResolvedYaml, SaveScenarioWritesALoadableFile) {
+  const sim::Scenario original = io::loadScenario(dataPath("good/scenario_full.yaml"));
+  const fs::path dir = fs::path(testing::TempDir()) / "episervo_io_tests";
+  fs::create_directories(dir);
+  const std::string path = (dir / "saved.yaml").string();
+  io::saveScenario(original, path);
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  expectSameScenario(io::loadScenario(path), original);
+  EXPECT_THROW(io::saveScenario(original, "/nonexistent/dir/x.yaml"), std::runtime_error);
+}
+
+TEST(ResolvedYaml, HasEveryKeyWithAComment) {
+  const std::string text = io::resolvedScenarioYaml(sim::Scenario{});
+  for (const auto& doc : io::scenarioKeyDocs()) {
+    const std::string leaf = doc.name.substr(doc.name.rfind('.') + 1);
+    const auto at = text.find(leaf + ": ");
+    ASSERT_NE(at, std::string::npos) << doc.name;
+    const std::string line = text.substr(at, text.find('\n', at) - at);
+    EXPECT_NE(line.find("# "), std::string::npos) << line;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The key table.
+
+TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
+  const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
+  // name, scene + robot 3 + camera 6 + epipoles 5 + controller 13 + sim 3 + output 4
+  EXPECT_EQ(docs.size(), 38u);
+  std::set<std::string> names;
+  for (const auto& doc : docs) {
+    EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
+    EXPECT_FALSE(doc.default_value.empty()) << doc.name;
+    EXPECT_FALSE(doc.unit.empty()) << doc.name;
+    EXPECT_FALSE(doc.description.empty()) << doc.name;
+  }
+  for (const char* name : {"robot.initial_pose", "robot.max_v_mps", "robot.max_w_radps", "camera.focal_mm",
+                           "camera.pixel_mm", "camera.image_size_px", "camera.noise_px", "scene", "epipoles.source",
+                           "epipoles.estimator", "controller.focal_mm", "controller.d_m", "controller.T_s",
+                           "controller.Th_rad", "controller.kc", "controller.kt", "controller.kc_sm",
+                           "controller.kt_sm", "controller.M", "controller.N", "sim.dt_s", "sim.duration_s",
+                           "sim.seed", "output.images"}) {
+    EXPECT_EQ(names.count(name), 1u) << name;
+  }
+}
+
+TEST(KeyDocs, DefaultsMatchThePaper) {
+  std::map<std::string, std::string> defaults;
+  for (const auto& doc : io::scenarioKeyDocs()) defaults[doc.name] = doc.default_value;
+  EXPECT_EQ(defaults["robot.initial_pose"], "[-3, -8, -30]");
+  EXPECT_EQ(defaults["camera.image_size_px"], "[640, 480]");
+  EXPECT_EQ(defaults["controller.T_s"], "100");
+  EXPECT_EQ(defaults["controller.Th_rad"], "0.03");
+  EXPECT_EQ(defaults["epipoles.source"], "analytic");
+  EXPECT_EQ(defaults["output.images"], "off");
+}
+
+TEST(KeyDocs, EachDocumentedDefaultIsAcceptedByItsKey) {
+  // --set KEY=<documented default> must leave the defaults unchanged.
+  const std::string base = dataPath("good/scenario_empty.yaml");
+  const sim::Scenario defaults = io::loadScenario(base);
+  for (const auto& doc : io::scenarioKeyDocs()) {
+    if (doc.name == "name") continue;  // documented as the file's stem
+    const sim::Scenario s = io::loadScenario(base, {doc.name + "=" + doc.default_value});
+    EXPECT_EQ(io::resolvedScenarioYaml(s), io::resolvedScenarioYaml(defaults)) << doc.name;
+  }
+}
+
+TEST(KeyDocs, MarkdownTableListsEveryKey) {
+  const std::string table = io::scenarioKeysMarkdown();
+  EXPECT_EQ(table.rfind("| key | default | unit | meaning |", 0), 0u);
+  for (const auto& doc : io::scenarioKeyDocs()) EXPECT_NE(table.find("| `" + doc.name + "` |"), std::string::npos);
+  EXPECT_NE(table.find("analytic\\|estimated"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------
+// Overrides.
+
+TEST(Overrides, ApplyAfterTheFile) {
+  const sim::Scenario s = io::loadScenario(
+      dataPath("good/scenario_full.yaml"),
+      {"robot.initial_pose=[7,-18,9.5]", "camera.noise_px=1.5", "epipoles.source=analytic", "sim.seed=42",
+       "output.video=true", "camera.image_size_px=[320, 240]", "name=renamed"});
+  EXPECT_EQ(s.robot.initial_pose.x, 7.0);
+  EXPECT_EQ(s.robot.initial_pose.z, -18.0);
+  EXPECT_EQ(s.robot.initial_pose.phi, 9.5 * sim::kDegToRad);
+  EXPECT_EQ(s.camera.noise_px, 1.5);
+  EXPECT_EQ(s.epipoles.source, sim::EpipolesConfig::Source::Analytic);
+  EXPECT_EQ(s.sim.seed, 42u);
+  EXPECT_TRUE(s.output.video);
+  EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{320, 240}));
+  EXPECT_EQ(s.name, "renamed");
+  EXPECT_EQ(s.controller.kc, 0.5);  // from the file
+}
+
+TEST(Overrides, LaterOverridesWin) {
+  const sim::Scenario s =
+      io::loadScenario(dataPath("good/scenario_empty.yaml"), {"controller.kc=1", "controller.kc=2"});
+  EXPECT_EQ(s.controller.kc, 2.0);
+}
+
+TEST(Overrides, WholeSectionAsAMap) {
+  const sim::Scenario s =
+      io::loadScenario(dataPath("good/scenario_empty.yaml"), {"controller={kc: 0.3, kt: 0.9}", " sim.dt_s = 0.05"});
+  EXPECT_EQ(s.controller.kc, 0.3);
+  EXPECT_EQ(s.controller.kt, 0.9);
+  EXPECT_EQ(s.sim.dt_s, 0.05);
+}
+
+TEST(Overrides, SceneIsResolvedAgainstTheCurrentDirectory) {
+  const fs::path scene = fs::path(dataPath("good/scene_minimal.yaml")).lexically_normal();
+  const fs::path relative = fs::relative(scene, fs::current_path());
+  const sim::Scenario s = io::loadScenario(dataPath("good/scenario_empty.yaml"), {"scene=" + relative.string()});
+  EXPECT_EQ(fs::path(s.scene), scene);
+}
+
+TEST(Overrides, AnInvalidValueFromTheFileIsFixedByAnOverride) {
+  const sim::Scenario s = io::loadScenario(dataPath("bad/negative_gain.yaml"), {"controller.kc_sm=10"});
+  EXPECT_EQ(s.controller.kc_sm, 10.0);
+}
+
+struct BadOverride {
+  const char* text;      ///< the --set argument
+  const char* key;       ///< expected InputError::key()
+  const char* contains;  ///< a fragment of the message
+};
+
+std::ostream& operator<<(std::ostream& out, const BadOverride& c) { return out << c.text; }
+
+class BadOverrides : public testing::TestWithParam<BadOverride> {};
+
+TEST_P(BadOverrides, AreRefusedAtSet) {
+  const BadOverride& c = GetParam();
+  const InputError e = errorOf([&] { io::loadScenario(dataPath("good/scenario_minimal.yaml"), {c.text}); });
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_EQ(e.line(), 0);
+  EXPECT_EQ(e.key(), c.key);
+  EXPECT_NE(e.message().find(c.contains), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind("--set:0: ", 0), 0u) << e.what();
+}
+
+// clang-format off
+const BadOverride kBadOverrides[] = {
+  {"robot.max_v=1",                "robot.max_v",           "unknown key; did you mean `robot.max_v_mps`?"},
+  {"nosuchkey=1",                  "nosuchkey",             "unknown key"},
+  {"camera.noise_px",              "camera.noise_px",       "expected KEY=VALUE"},
+  {"=5",                           "",                      "expected KEY=VALUE"},
+  {"camera.noise_px=abc",          "camera.noise_px",       "expected a number, got \"abc\""},
+  {"camera.noise_px=",             "camera.noise_px",       "expected a number, got nothing"},
+  {"camera.noise_px=.nan",         "camera.noise_px",       "NaN is not allowed"},
+  {"robot.initial_pose=[1,2]",     "robot.initial_pose",    "expected a list of 3 numbers"},
+  {"robot.initial_pose=7",         "robot.initial_pose",    "expected a list of 3 numbers"},
+  {"robot.initial_pose=[1, 2",     "robot.initial_pose",    "invalid YAML"},
+  {"epipoles.source=estimate",     "epipoles.source",       "did you mean `estimated`?"},
+  {"sim.seed=-3",                  "sim.seed",              "expected a non-negative integer"},
+  {"epipoles.min_points=9.5",      "epipoles.min_points",   "expected an integer"},
+  {"robot=3",                      "robot",                 "expected a map of `robot.*` keys"},
+  {"robot={max_v_mps: .inf}",      "robot.max_v_mps",       "infinity is not allowed"},
+  {"controller.kc=-1",             "controller.kc",         "expected a number > 0, got -1"},
+  {"robot.initial_pose=[0, 3, 0]", "robot.initial_pose",    "the robot must start behind the target camera (z < 0)"},
+  {"scene=no_such_scene.yaml",     "scene",                 "scene file not found"},
+};
+// clang-format on
+
+INSTANTIATE_TEST_SUITE_P(Set, BadOverrides, testing::ValuesIn(kBadOverrides));
+
+TEST(Overrides, MessageQuotesTheOverride) {
+  const InputError e = errorOf([] { io::loadScenario(dataPath("good/scenario_minimal.yaml"), {"robot.max_v=1"}); });
+  EXPECT_NE(e.message().find("--set robot.max_v=1"), std::string::npos) << e.what();
+}
+
+// ---------------------------------------------------------------------------
+// validate() directly (core, no YAML).
+
+TEST(Validate, DefaultsAreValid) { EXPECT_NO_THROW(sim::Scenario{}.validate()); }
+
+TEST(Validate, NamesTheKey) {
+  const auto keyOf = [](sim::Scenario s) -> std::string {
+    try {
+      s.validate();
+    } catch (const episervo::ConfigError& e) {
+      return e.key();
+    }
+    return "";
+  };
+  sim::Scenario s;
+  s.controller.N = 0;
+  EXPECT_EQ(keyOf(s), "controller.N");
+  s = {};
+  s.controller.boundary_layer_px = -1;
+  EXPECT_EQ(keyOf(s), "controller.boundary_layer_px");
+  s = {};
+  s.controller.singular_ecx_px = std::nan("");
+  EXPECT_EQ(keyOf(s), "controller.singular_ecx_px");
+  s = {};
+  s.sim.converged_x_m = 0;
+  EXPECT_EQ(keyOf(s), "sim.converged_x_m");
+  s = {};
+  s.robot.initial_pose.phi = -95 * sim::kDegToRad;
+  EXPECT_EQ(keyOf(s), "robot.initial_pose");
+  s = {};
+  s.camera.rate_hz = 0;
+  EXPECT_EQ(keyOf(s), "camera.rate_hz");
+  s = {};
+  s.epipoles.ransac_threshold_px = 0;
+  EXPECT_EQ(keyOf(s), "epipoles.ransac_threshold_px");
+  s = {};
+  s.controller.focal_mm = 0;
+  EXPECT_EQ(keyOf(s), "controller.focal_mm");
+  s = {};
+  s.sim.duration_s = INFINITY;
+  EXPECT_EQ(keyOf(s), "sim.duration_s");
+  s = {};
+  s.robot.initial_pose.phi = 89.9 * sim::kDegToRad;
+  EXPECT_EQ(keyOf(s), "");
+}
+
+}  // namespace
