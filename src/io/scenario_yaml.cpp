@@ -97,6 +97,7 @@ struct Codec<std::array<int, 2>> {
 
 /// phi in degrees such that `degrees * kDegToRad == phi` exactly, with the shortest text.
 std::string degreesText(double phi) {
+  if (phi == 0.0) return "0";  // nextafter() steps from -0 straight to the smallest denormal
   const double guess = phi / sim::kDegToRad;
   std::string best;
   double candidate = guess;
