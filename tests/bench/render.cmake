@@ -1,0 +1,5 @@
+# Rendering benchmark: OSMesa frame at 640 x 480, PNG write, composite frame.
+episervo_add_benchmark(episervo_bench_render
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_render.cpp
+  LIBS episervo::render visp_io)
+target_include_directories(episervo_bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)

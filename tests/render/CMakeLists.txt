@@ -1,0 +1,16 @@
+# Render tests: the OSMesa renderer, textures, 2-D composites.
+episervo_add_gtest(episervo_render_tests
+  SOURCES test_renderer.cpp test_texture.cpp test_osmesa_renderer.cpp test_composite.cpp
+  LIBS episervo::render visp_io)
+
+# The libGL trap, reproduced: ViSP's robot and ar modules (and the system libGL/libOpenGL
+# they bring) come BEFORE the renderer on this binary's link line, and the test calls
+# glGetString by name, as a naive renderer would. OsmesaRenderer must still draw with Mesa.
+episervo_add_gtest(episervo_render_gl_trap_test
+  SOURCES test_gl_trap.cpp
+  LIBS visp_robot visp_ar episervo::render)
+
+# Regenerates scenes/textures/*.png (not a test, not built by default):
+#   episervo_make_textures <source>/scenes/textures
+add_executable(episervo_make_textures EXCLUDE_FROM_ALL make_textures.cpp)
+target_link_libraries(episervo_make_textures PRIVATE visp_core visp_io episervo_warnings)
