@@ -1,0 +1,170 @@
+#include "episervo/vision/camera.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPoint.h>
+
+namespace episervo {
+namespace vision {
+
+namespace {
+void requirePositive(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw std::invalid_argument(std::string("CameraModel: ") + name + " must be positive and finite, got " +
+                                std::to_string(value));
+}
+
+void requireIncreasing(const std::vector<int>& ids, const char* which) {
+  for (std::size_t i = 1; i < ids.size(); ++i)
+    if (ids[i] <= ids[i - 1])
+      throw std::invalid_argument(std::string("matchCorrespondences: ids of the ") + which +
+                                  " points are not strictly increasing");
+}
+}  // namespace
+
+CameraModel::CameraModel(double alpha_x, double alpha_y, int width, int height) : width_(width), height_(height) {
+  requirePositive(alpha_x, "alpha_x");
+  requirePositive(alpha_y, "alpha_y");
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument("CameraModel: the image size must be positive, got " + std::to_string(width) + "x" +
+                                std::to_string(height));
+  parameters_.initPersProjWithoutDistortion(alpha_x, alpha_y, 0.5 * width, 0.5 * height);
+}
+
+Eigen::Matrix3d CameraModel::K() const {
+  Eigen::Matrix3d k;
+  k << alphaX(), 0.0, u0(), 0.0, alphaY(), v0(), 0.0, 0.0, 1.0;
+  return k;
+}
+
+bool CameraModel::contains(const Eigen::Vector2d& pixel) const {
+  return pixel.x() >= 0.0 && pixel.x() < width_ && pixel.y() >= 0.0 && pixel.y() < height_;
+}
+
+Eigen::Vector2d CameraModel::toCentred(const Eigen::Vector2d& pixel) const {
+  return {pixel.x() - u0(), pixel.y() - v0()};
+}
+
+bool projectPoint(const Eigen::Vector3d& point_w, const vpHomogeneousMatrix& cMw, const CameraModel& camera,
+                  Eigen::Vector2d& pixel, double& depth) {
+  vpPoint point;
+  point.setWorldCoordinates(point_w.x(), point_w.y(), point_w.z());
+  vpColVector cP;
+  point.changeFrame(cMw, cP);
+  if (cP[2] == 0.0) return false;  // principal plane: no finite image
+  point.project(cMw);
+  double u = 0.0, v = 0.0;
+  vpMeterPixelConversion::convertPoint(camera.parameters(), point.get_x(), point.get_y(), u, v);
+  pixel = {u, v};
+  depth = point.get_Z();
+  return true;
+}
+
+void ImagePoints::clear() {
+  ids.clear();
+  pixels.clear();
+  depths.clear();
+}
+
+void projectLandmarks(const Scene& scene, const vpHomogeneousMatrix& cMw, const CameraModel& camera,
+                      ImagePoints& out, const ProjectionOptions& options) {
+  if (!(options.near_m > 0.0)) throw std::invalid_argument("projectLandmarks: near_m must be > 0");
+  out.clear();
+  const std::size_t n = scene.landmarks.size();
+  out.ids.reserve(n);
+  out.pixels.reserve(n);
+  out.depths.reserve(n);
+  // Camera-frame depth first (cheap), so points behind the camera never reach the projection.
+  const double r20 = cMw[2][0], r21 = cMw[2][1], r22 = cMw[2][2], t2 = cMw[2][3];
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = scene.landmarks[i].position;
+    const double z = r20 * p[0] + r21 * p[1] + r22 * p[2] + t2;
+    if (!(z > options.near_m)) continue;
+    Eigen::Vector2d pixel;
+    double depth = 0.0;
+    if (!projectPoint({p[0], p[1], p[2]}, cMw, camera, pixel, depth)) continue;
+    if (!camera.contains(pixel)) continue;
+    out.ids.push_back(static_cast<int>(i));
+    out.pixels.push_back(pixel);
+    out.depths.push_back(depth);
+  }
+}
+
+void projectLandmarks(const Scene& scene, const geometry::Pose2& pose, const CameraModel& camera,
+                      ImagePoints& out, const ProjectionOptions& options) {
+  projectLandmarks(scene, geometry::worldPoseInCamera(pose), camera, out, options);
+}
+
+void Correspondences::clear() {
+  ids.clear();
+  current.clear();
+  target.clear();
+  is_outlier.clear();
+}
+
+void matchCorrespondences(const ImagePoints& current, const ImagePoints& target, Correspondences& out) {
+  requireIncreasing(current.ids, "current");
+  requireIncreasing(target.ids, "target");
+  out.clear();
+  const std::size_t capacity = std::min(current.size(), target.size());
+  out.ids.reserve(capacity);
+  out.current.reserve(capacity);
+  out.target.reserve(capacity);
+  out.is_outlier.reserve(capacity);
+  std::size_t i = 0, j = 0;
+  while (i < current.size() && j < target.size()) {
+    if (current.ids[i] < target.ids[j]) {
+      ++i;
+    } else if (target.ids[j] < current.ids[i]) {
+      ++j;
+    } else {
+      out.ids.push_back(current.ids[i]);
+      out.current.push_back(current.pixels[i]);
+      out.target.push_back(target.pixels[j]);
+      out.is_outlier.push_back(0);
+      ++i;
+      ++j;
+    }
+  }
+}
+
+void addPixelNoise(std::vector<Eigen::Vector2d>& pixels, double sigma_px, sim::Random& rng) {
+  if (!(sigma_px >= 0.0) || !std::isfinite(sigma_px))
+    throw std::invalid_argument("addPixelNoise: sigma_px must be finite and >= 0");
+  if (sigma_px == 0.0) return;
+  for (auto& p : pixels) {
+    p.x() += sigma_px * rng.normal();
+    p.y() += sigma_px * rng.normal();
+  }
+}
+
+std::size_t corruptCurrentPoints(Correspondences& matches, const ImageNoise& noise, const CameraModel& camera,
+                                 sim::Random& rng) {
+  if (!(noise.outlier_ratio >= 0.0 && noise.outlier_ratio <= 1.0))
+    throw std::invalid_argument("corruptCurrentPoints: outlier_ratio must be in [0, 1]");
+  addPixelNoise(matches.current, noise.sigma_px, rng);
+  const std::size_t n = matches.size();
+  matches.is_outlier.resize(n, 0);
+  const auto wanted = static_cast<std::size_t>(std::lround(noise.outlier_ratio * static_cast<double>(n)));
+  // Selection sampling (Knuth, TAOCP 3.4.2, algorithm S): candidate i is taken with
+  // probability (still wanted) / (still available): exactly `wanted`, uniformly.
+  std::size_t chosen = 0;
+  for (std::size_t i = 0; i < n && chosen < wanted; ++i) {
+    const double p = static_cast<double>(wanted - chosen) / static_cast<double>(n - i);
+    if (rng.uniform() < p) {
+      matches.is_outlier[i] = 1;
+      ++chosen;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!matches.is_outlier[i]) continue;
+    matches.current[i] = {rng.uniform(0.0, camera.width()), rng.uniform(0.0, camera.height())};
+  }
+  return chosen;
+}
+
+}  // namespace vision
+}  // namespace episervo

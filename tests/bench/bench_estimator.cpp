@@ -1,0 +1,102 @@
+// Cost of one epipole estimate, per method and number of correspondences (sigma = 0.5 px).
+//
+//   build-vision/tests/bench/bench_estimator [--benchmark_filter=Essential]
+//
+// Each benchmark cycles over 16 prepared frames (random non-planar scene, robot 8-20 m
+// behind the target looking at it, exactly N correspondences, sigma = 0.5 px on the current
+// points). Counters: accepted = fraction of accepted estimates, err_deg_med, err_deg_max = direction
+// error of the current epipole, atan(ecx / alpha) modulo pi, median and max over the
+// accepted frames.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "episervo/geometry/epipoles.h"
+#include "episervo/sim/random.h"
+#include "episervo/vision/camera.h"
+#include "episervo/vision/epipole_estimator.h"
+
+namespace ev = episervo::vision;
+namespace eg = episervo::geometry;
+
+namespace {
+
+constexpr double kAlpha = 600.0;
+constexpr double kDeg = M_PI / 180.0;
+
+struct Frame {
+  eg::Pose2 pose;
+  ev::Correspondences matches;
+};
+
+/// 16 frames of exactly n correspondences each.
+std::vector<Frame> makeFrames(std::size_t n, std::uint64_t seed) {
+  const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
+  episervo::sim::Random rng(seed, n);
+  std::vector<Frame> frames(16);
+  for (Frame& f : frames) {
+    f.pose.x = rng.uniform(-6.0, 6.0);
+    f.pose.z = rng.uniform(-20.0, -8.0);
+    f.pose.phi = std::atan2(f.pose.x, -f.pose.z) + rng.uniform(-15.0, 15.0) * kDeg;
+    // Draw landmarks until n of them are seen in both images.
+    ev::Scene scene;
+    ev::ImagePoints current, target;
+    while (true) {
+      scene.landmarks.push_back({{rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 0.5), rng.uniform(2.0, 14.0)}, {1, 0, 0}});
+      ev::projectLandmarks(scene, eg::Pose2{}, camera, target);
+      ev::projectLandmarks(scene, f.pose, camera, current);
+      ev::matchCorrespondences(current, target, f.matches);
+      if (f.matches.size() == n) break;
+      if (f.matches.size() < scene.landmarks.size()) scene.landmarks.pop_back();  // keep only useful ones
+    }
+    ev::corruptCurrentPoints(f.matches, {0.5, 0.0}, camera, rng);
+  }
+  return frames;
+}
+
+void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<Frame> frames = makeFrames(n, 42);
+  const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
+  ev::EstimatorOptions options;
+  options.method = method;
+  options.ransac_threshold_px = 1.5;  // 3 sigma
+  ev::EpipoleEstimator estimator(options);
+  ev::EpipoleEstimate estimate;
+  std::size_t i = 0, calls = 0, accepted = 0;
+  std::vector<double> errors(frames.size(), -1.0);  // per frame (deterministic estimator)
+  for (auto _ : state) {
+    const Frame& f = frames[i++ % frames.size()];
+    const ev::EstimatorStats stats = estimator.estimate(f.matches, camera, estimate);
+    // (The call has side effects on `estimate`; no DoNotOptimize on a double lvalue: with
+    // benchmark 1.7 and GCC its "+r,m" constraint can corrupt the value.)
+    benchmark::ClobberMemory();
+    ++calls;
+    if (stats.accepted()) {
+      ++accepted;
+      const double truth = eg::analyticEpipoles(f.pose, kAlpha).ecx;
+      const double d = std::atan(estimate.epipoles.ecx / kAlpha) - std::atan(truth / kAlpha);
+      errors[(i - 1) % frames.size()] = std::fabs(eg::wrapAngle(2.0 * d) / 2.0) / kDeg;  // modulo pi
+    }
+  }
+  state.counters["accepted"] = static_cast<double>(accepted) / static_cast<double>(calls);
+  std::vector<double> seen;
+  for (double e : errors)
+    if (e >= 0.0) seen.push_back(e);
+  std::sort(seen.begin(), seen.end());
+  state.counters["err_deg_med"] = seen.empty() ? -1.0 : seen[seen.size() / 2];
+  state.counters["err_deg_max"] = seen.empty() ? -1.0 : seen.back();
+  state.SetItemsProcessed(static_cast<std::int64_t>(calls));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, ev::EstimatorMethod::Fm8Point)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, FmRansac, ev::EstimatorMethod::FmRansac)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacMagsac, ev::EstimatorMethod::UsacMagsac)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Essential, ev::EstimatorMethod::Essential)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

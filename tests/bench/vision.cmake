@@ -1,0 +1,4 @@
+# Vision benchmarks (included by tests/bench/CMakeLists.txt).
+episervo_add_benchmark(bench_estimator
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_estimator.cpp
+  LIBS episervo_core)
