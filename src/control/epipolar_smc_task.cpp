@@ -37,6 +37,7 @@ const char* toString(Law law) {
     case Law::Bounded: return "bounded";
     case Law::Terminal: return "terminal";
     case Law::Hold: return "hold";
+    case Law::Stop: return "stop";
   }
   return "unknown";
 }
@@ -55,6 +56,7 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
   traj_ = EpipoleReferenceTrajectory(m0.e.ecx, m0.e.etx, params_.T, a0, params_.Th, params_.singular_amplitude);
   initialized_ = true;
   arrived_ = false;
+  stopped_ = false;
 }
 
 double EpipolarSmcTask::terminalBoundaryLayer() const {
@@ -66,11 +68,24 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   ref_ = traj_.at(t);
   u_[0] = 0.0;
   u_[1] = 0.0;
+  if (stopped_) {
+    law_ = Law::Stop;
+    return u_;
+  }
   if (!m.valid || !finite(m.e)) {
     law_ = Law::Hold;
     return u_;
   }
   const EpipolarSmcParams& p = params_;
+  if (m.rotation_only) {
+    // No parallax: the camera centre is at the target's. Terminal rotation on the measured heading.
+    arrived_ = true;
+    law_ = Law::Terminal;
+    ref_ = EpipoleReference{};
+    const double err = std::isfinite(m.phi) ? p.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4)) : 0.0;
+    u_[1] = boundedLaw(p.M, p.N, 0.0, saturate(err, terminalBoundaryLayer())).w;
+    return u_;
+  }
   angles_ = geometry::anglesFromEpipoles(m.e, m.branch, p.alpha_x);
   s_[0] = m.e.ecx - ref_.ecx;
   s_[1] = m.e.etx - ref_.etx;

@@ -75,7 +75,8 @@ const std::vector<std::string>& logColumns() {
   static const std::vector<std::string> columns = {
       "step", "t_s", "x_m", "z_m", "phi_rad", "ecx_px", "etx_px", "ecx_ref_px", "etx_ref_px",
       "v_mps", "w_radps", "law", "valid", "ecx_true_px", "etx_true_px", "ecx_ref_dot_pxps",
-      "etx_ref_dot_pxps", "sc_px", "st_px", "psi_rad", "phi_minus_psi_rad", "v_cmd_mps", "w_cmd_radps"};
+      "etx_ref_dot_pxps", "sc_px", "st_px", "psi_rad", "phi_minus_psi_rad", "v_cmd_mps", "w_cmd_radps",
+      "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal"};
   return columns;
 }
 
@@ -145,6 +146,13 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, r.phi_minus_psi);
   p = put(p, end, r.commanded.v);
   p = put(p, end, r.commanded.w);
+  p = put(p, end, static_cast<long>(r.estimate.frame ? 1 : 0));
+  p = put(p, end, static_cast<long>(r.estimate.points));
+  p = put(p, end, static_cast<long>(r.estimate.inliers));
+  p = put(p, end, r.estimate.sampson_rms_px);
+  p = put(p, end, r.estimate.parallax_ratio);
+  p = put(p, end, static_cast<long>(r.estimate.flags));
+  p = put(p, r.estimate.refusal ? r.estimate.refusal : "");
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }

@@ -201,6 +201,10 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
+    key("epipoles.degenerate_frames_to_stop", [](auto& s) -> auto& { return s.epipoles.degenerate_frames_to_stop; }, "1", "this many consecutive degenerate frames (no parallax: goal reached) end the servo, law `stop`, >= 1"),
+    key("epipoles.min_parallax_ratio", [](auto& s) -> auto& { return s.epipoles.min_parallax_ratio; }, "1", "an estimate is degenerate (refused) when a homography fits within this factor of F's residual, >= 1"),
+    key("epipoles.min_parallax_px", [](auto& s) -> auto& { return s.epipoles.min_parallax_px; }, "px", "an estimate is degenerate (refused) when a homography fits within this RMS, >= 0"),
+    key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
 
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.d_m; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),
@@ -367,6 +371,18 @@ private:
 }  // namespace
 
 sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  KeyOrigins origins;
+  return loadScenario(path, overrides, origins);
+}
+
+InputError locateConfigError(const ConfigError& e, const std::string& path, const KeyOrigins& origins) {
+  const auto it = origins.find(e.key());
+  if (it != origins.end()) return InputError(it->second.file, it->second.line, e.key(), e.message());
+  return InputError(path, 0, e.key(), e.message() + " (the default value; set `" + e.key() +
+                                          "` in the file or with --set)");
+}
+
+sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins) {
   ScenarioBuilder builder(keyTable());
   Scenario& scenario = builder.scenario();
   scenario.name = fs::path(path).stem().string();
@@ -394,13 +410,12 @@ sim::Scenario loadScenario(const std::string& path, const std::vector<std::strin
     }
   }
 
+  origins.clear();
+  for (const auto& [key, origin] : builder.origins()) origins[key] = KeyOrigin{origin.file, origin.line};
   try {
     scenario.validate();
   } catch (const ConfigError& e) {
-    const auto it = builder.origins().find(e.key());
-    if (it != builder.origins().end()) throw InputError(it->second.file, it->second.line, e.key(), e.message());
-    throw InputError(path, 0, e.key(), e.message() + " (the default value; set `" + e.key() +
-                                           "` in the file or with --set)");
+    throw locateConfigError(e, path, origins);
   }
   return scenario;
 }

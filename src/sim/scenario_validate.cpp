@@ -83,6 +83,22 @@ void Scenario::validate() const {
                       "expected an integer >= 8 (eight correspondences at least), got " +
                           std::to_string(epipoles.min_points));
   }
+  if (epipoles.degenerate_frames_to_stop < 1) {
+    throw ConfigError("epipoles.degenerate_frames_to_stop",
+                      "expected an integer >= 1, got " + std::to_string(epipoles.degenerate_frames_to_stop));
+  }
+  requireFinite("epipoles.min_parallax_ratio", epipoles.min_parallax_ratio);
+  if (!(epipoles.min_parallax_ratio >= 1.0))
+    throw ConfigError("epipoles.min_parallax_ratio", "expected a number >= 1, got " + show(epipoles.min_parallax_ratio));
+  requireNonNegative("epipoles.min_parallax_px", epipoles.min_parallax_px);
+  requirePositive("epipoles.rotation_tolerance", epipoles.rotation_tolerance);
+  // Image noise and outliers act on image points: they need the estimated source.
+  if (epipoles.source == EpipolesConfig::Source::Analytic) {
+    if (camera.noise_px > 0.0)
+      throw ConfigError("camera.noise_px", "pixel noise needs `epipoles.source: estimated` (analytic epipoles are exact)");
+    if (camera.outlier_ratio > 0.0)
+      throw ConfigError("camera.outlier_ratio", "outliers need `epipoles.source: estimated` (analytic epipoles are exact)");
+  }
 
   // controller
   requirePositive("controller.focal_mm", controller.focal_mm);

@@ -1,6 +1,9 @@
 #include "episervo/sim/simulation.h"
 
 #include <cmath>
+#include <string>
+
+#include "episervo/sim/epipole_sensor.h"
 
 namespace episervo {
 namespace sim {
@@ -24,35 +27,64 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   return p;
 }
 
-Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
+Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : scenario_(scenario) {
   scenario_.validate();
   task_.setParameters(taskParameters(scenario_));
   limits_.max_v = scenario_.robot.max_v_mps;
   limits_.max_w = scenario_.robot.max_w_radps;
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
-  task_.initialize(measure());
+  if (estimated()) {
+    if (!scene) throw ConfigError("scene", "epipoles.source: estimated needs a scene file");
+    scene_ = *scene;
+    sensor_ = std::make_unique<EpipoleSensor>(scenario_, scene_);
+  }
+  measure(0);
+  if (!measurement_.valid)
+    throw ConfigError("scene", std::string("the epipoles cannot be estimated at the initial pose (") +
+                                   (estimate_.refusal[0] ? estimate_.refusal : "not finite") + ")");
+  task_.initialize(measurement_);
 }
 
-control::EpipoleMeasurement Simulation::measure() const {
-  control::EpipoleMeasurement m;
-  m.e = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
-  m.branch = geometry::analyticBranch(pose_);
-  m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
-  return m;
+Simulation::~Simulation() = default;
+
+bool Simulation::measure(long k) {
+  if (!estimated()) {
+    measurement_.e = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
+    measurement_.branch = geometry::analyticBranch(pose_);
+    measurement_.valid = std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
+    return true;
+  }
+  // Frame j is due at t_j = j / rate; it is taken at the first control period k dt >= t_j.
+  const double t = static_cast<double>(k) * scenario_.sim.dt_s;
+  const double period = 1.0 / scenario_.camera.rate_hz;
+  if (t + 1e-9 < static_cast<double>(next_frame_) * period) {
+    estimate_.frame = false;
+    return false;
+  }
+  while (static_cast<double>(next_frame_) * period <= t + 1e-9) ++next_frame_;
+  sensor_->measure(pose_, measurement_, estimate_);
+  const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & kFlagRotationOnly);
+  degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
+  return true;
 }
 
 bool Simulation::step(StepRecord& r) {
   if (k_ >= steps_) return false;
   const double t = time();
-  const control::EpipoleMeasurement m = measure();
-  const vpColVector& u = task_.computeControlLaw(t, m);
+  if (k_ > 0) measure(k_);
+  // Degenerate frames whose homography is not a rotation: no parallax usable and no heading.
+  // Before arrival this ends the servo; after it (terminal rotation under way) they are held.
+  if (k_ > 0 && estimated() && !task_.hasArrived() &&
+      degenerate_frames_ >= scenario_.epipoles.degenerate_frames_to_stop)
+    task_.stop();
+  const vpColVector& u = task_.computeControlLaw(t, measurement_);
 
   r.step = k_;
   r.t = t;
   r.pose = pose_;
-  r.measured = m.e;
-  r.measurement_valid = m.valid;
+  r.measured = measurement_.e;
+  r.measurement_valid = measurement_.valid;
   r.analytic = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
   r.reference = task_.getReference();
   r.sc = task_.getError()[0];
@@ -62,6 +94,8 @@ bool Simulation::step(StepRecord& r) {
   r.commanded = {u[0], u[1]};
   r.applied = limits_.apply(r.commanded);
   r.law = task_.getLaw();
+  r.estimate = estimate_;
+  if (k_ == 0) r.estimate.frame = estimated();
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;

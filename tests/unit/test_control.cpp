@@ -215,3 +215,25 @@ TEST(Task, CommandsStayFiniteAndBoundedOverManyStates) {
         ASSERT_TRUE(std::isfinite(u[0]) && std::isfinite(u[1]));
       }
 }
+
+TEST(Task, RotationOnlyMeasurementTurnsInPlaceTowardPhiZero) {
+  ctl::EpipolarSmcTask task;
+  task.initialize(measure({-3.0, -8.0, -0.5}));
+  for (double phi : {-0.2, -0.001, 0.003, 0.3}) {
+    ctl::EpipoleMeasurement m;
+    m.rotation_only = true;
+    m.phi = phi;
+    const vpColVector& u = task.computeControlLaw(40.0, m);
+    EXPECT_EQ(task.getLaw(), ctl::Law::Terminal);
+    EXPECT_EQ(u[0], 0.0);
+    EXPECT_LT(u[1] * phi, 0.0);
+    EXPECT_LE(std::fabs(u[1]), 0.4);
+  }
+  // Inside the boundary layer the rotation is proportional: one period removes phi (deadbeat for
+  // alpha = alpha_e, Phi = alpha N dt) instead of overshooting.
+  ctl::EpipoleMeasurement m;
+  m.rotation_only = true;
+  m.phi = 0.001;
+  const double w = task.computeControlLaw(40.0, m)[1];
+  EXPECT_NEAR(w * 0.01, -0.001, 1e-6);
+}

@@ -24,7 +24,9 @@
 ///    robot in place until \f$e_{cx} = e_{tx}\f$, which holds iff \f$\phi = 0\f$
 ///    (\f$e_{cx} = \alpha_x\tan(\phi-\psi)\f$, \f$e_{tx} = -\alpha_x\tan\psi\f$), whatever the
 ///    true \f$\alpha_x\f$ and d; \f$\Phi = \max(\Phi_0, \alpha_{x,e} N\,\Delta t)\f$ keeps the
-///    discrete loop gain at most 1 (no limit cycle).
+///    discrete loop gain at most 1 (no limit cycle). When a measurement is rotation-only
+///    (no parallax: estimated epipoles at the goal), the same rotation uses
+///    \f$\alpha_{x,e}\tan\phi\f$ in place of \f$e_{cx}-e_{tx}\f$ (equal to first order).
 ///
 /// The quantities \f$\sin(\phi-\psi), \cos^2(\phi-\psi), \cos^2\psi\f$ come from the epipoles and the
 /// branch (geometry::anglesFromEpipoles), with \f$d = d_e > 0\f$ and \f$\alpha_x = \alpha_{x,e}\f$ the
@@ -77,7 +79,8 @@ enum class Law {
   Decoupling,  ///< (14)
   Bounded,     ///< (15)
   Terminal,    ///< after T: v = 0, w from (15) with a boundary layer
-  Hold         ///< no valid measurement: zero command
+  Hold,        ///< no valid measurement: zero command
+  Stop         ///< stopped by the caller (stop()): zero command from then on
 };
 const char* toString(Law law);
 
@@ -86,6 +89,11 @@ struct EpipoleMeasurement {
   geometry::Epipoles e;    ///< [px] relative to the principal point
   geometry::Branch branch; ///< cheirality (which side of each camera the other one is)
   bool valid = true;       ///< false: refused estimate, the task holds
+  /// No parallax left (the camera centre is at the target's): the epipoles are undefined and
+  /// only the rotation to the target view is known, as `phi` (from the infinite homography).
+  /// The task then enters the terminal phase and turns in place to phi = 0.
+  bool rotation_only = false;
+  double phi = 0.0;        ///< with rotation_only: heading relative to the target view [rad]
 };
 
 class EpipolarSmcTask {
@@ -104,6 +112,14 @@ public:
   /// One control period at time t [s]: returns [v (m/s), w (rad/s)], always finite, with
   /// |v| bounded by max(M, the decoupling law's value) — actuator limits are applied by the caller.
   const vpColVector& computeControlLaw(double t, const EpipoleMeasurement& m);
+
+  /// Ends the servo: every later computeControlLaw() returns zero with Law::Stop, until
+  /// initialize(). The simulation calls it when the images show no parallax left (goal reached).
+  void stop() { stopped_ = true; }
+  bool isStopped() const { return stopped_; }
+  /// True once the terminal phase was entered before T: the images showed the target's plane
+  /// reached (branch) or no parallax left (rotation-only measurement).
+  bool hasArrived() const { return arrived_; }
 
   /// This step's sliding surfaces (10) [px]: [s_c, s_t] (= the tracking errors xi).
   const vpColVector& getError() const { return s_; }
@@ -127,6 +143,7 @@ private:
   Law law_ = Law::Hold;
   bool initialized_ = false;
   bool arrived_ = false;
+  bool stopped_ = false;
 };
 
 }  // namespace control

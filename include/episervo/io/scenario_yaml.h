@@ -9,6 +9,7 @@
 /// reading, writing, unknown-key detection and scenarioKeyDocs().
 /// All errors are io::InputError (yaml_strict.h) naming the file, line and key.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,22 @@ struct KeyDoc {
 ///         duplicate or mistyped key, NaN or infinity, an out-of-range value, or a
 ///         malformed override (file `--set`, line 0).
 sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Where each key of a loaded scenario was set (file `--set` with line 0 for an override).
+struct KeyOrigin {
+  std::string file;
+  int line = 0;
+};
+/// Dotted key -> where it was set; keys left at their default are absent.
+using KeyOrigins = std::map<std::string, KeyOrigin>;
+
+/// loadScenario() that also reports where each key was set, so that a ConfigError raised
+/// later (by the simulation, e.g. about the scene) can still name the file and line.
+sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins);
+
+/// The InputError for a ConfigError about a scenario loaded from \p path: at the line where
+/// its key was set, or at the file with line 0 when the key was left at its default.
+InputError locateConfigError(const ConfigError& error, const std::string& path, const KeyOrigins& origins);
 
 /// Every key with the value in \p scenario, defaults included, in the input's names
 /// and units (`robot.initial_pose` with phi in degrees), one commented line per key.

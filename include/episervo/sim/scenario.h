@@ -59,6 +59,10 @@ struct EpipolesConfig {
   double ransac_threshold_px = 1.0;            ///< inlier threshold of robust estimators [px]
   double confidence = 0.999;                   ///< RANSAC confidence, (0, 1)
   int min_points = 8;                          ///< fewer visible correspondences: the estimate is refused
+  int degenerate_frames_to_stop = 3;           ///< this many consecutive degenerate frames end the servo (law `stop`), >= 1
+  double min_parallax_ratio = 2.5;             ///< degenerate if homography RMS < this x F RMS (no parallax above noise), >= 1
+  double min_parallax_px = 0.5;                ///< degenerate if homography RMS < this [px], >= 0
+  double rotation_tolerance = 0.1;             ///< a degenerate frame whose homography is this close to a rotation measures the heading, > 0
 };
 
 struct ControllerConfig {

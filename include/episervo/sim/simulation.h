@@ -6,16 +6,29 @@
 /// compute (v, w), clip them to the actuator limits, record the step, integrate (4)
 /// exactly over dt. No file I/O, no clock: observers receive each StepRecord and the
 /// caller writes what it wants.
+///
+/// Epipole source (`epipoles.source`):
+///  - analytic: eq. (5) at the true pose with the true alpha_x, and the pose's branch, every period;
+///  - estimated: an EpipoleSensor frame at the camera rate (`camera.rate_hz`, frame j at
+///    t = j / rate, taken at the first control period at or after it); between frames the
+///    task receives the last measurement (zero-order hold). A refused estimate is not acted
+///    on: the task holds (zero command, law `hold`). `epipoles.degenerate_frames_to_stop`
+///    consecutive degenerate frames (no parallax: the camera centre is back at the target's)
+///    end the servo (law `stop`, latched): the robot halts instead of chattering on garbage.
 
 #include <functional>
+#include <memory>
 
 #include "episervo/control/epipolar_smc_task.h"
 #include "episervo/sim/run_summary.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
+#include "episervo/vision/scene.h"
 
 namespace episervo {
 namespace sim {
+
+class EpipoleSensor;
 
 /// The task parameters a scenario implies (controller.* with alpha_x,e = controller.focal_mm / camera.pixel_mm).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
@@ -23,7 +36,13 @@ control::EpipolarSmcParams taskParameters(const Scenario& scenario);
 class Simulation {
 public:
   /// Validates the scenario (ConfigError) and initialises the task from the epipoles at t = 0.
-  explicit Simulation(const Scenario& scenario);
+  /// \param scene required when epipoles.source is estimated (copied); ignored otherwise.
+  /// \throws ConfigError (key `scene`) when the estimated source has no scene or its first
+  ///         estimate, at the initial pose, is refused.
+  explicit Simulation(const Scenario& scenario, const vision::Scene* scene = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   /// Number of rows a full run produces: floor(duration / dt) + 1 (t = 0 .. duration).
   long stepCount() const { return steps_; }
@@ -39,9 +58,13 @@ public:
   double time() const { return static_cast<double>(k_) * scenario_.sim.dt_s; }
   const Scenario& scenario() const { return scenario_; }
   const control::EpipolarSmcTask& task() const { return task_; }
+  /// The estimated source's sensor (nullptr with analytic epipoles).
+  const EpipoleSensor* sensor() const { return sensor_.get(); }
 
 private:
-  control::EpipoleMeasurement measure() const;
+  bool estimated() const { return scenario_.epipoles.source == EpipolesConfig::Source::Estimated; }
+  /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
+  bool measure(long k);
 
   Scenario scenario_;
   control::EpipolarSmcTask task_;
@@ -49,6 +72,12 @@ private:
   geometry::Pose2 pose_;
   long k_ = 0;
   long steps_ = 0;
+  vision::Scene scene_;
+  std::unique_ptr<EpipoleSensor> sensor_;
+  control::EpipoleMeasurement measurement_;
+  EstimateRecord estimate_;
+  long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate
+  int degenerate_frames_ = 0;  ///< consecutive degenerate frames
 };
 
 }  // namespace sim

@@ -2,6 +2,8 @@
 /// \file step_record.h
 /// \brief What one control period produced: the row of log.csv.
 
+#include <cstdint>
+
 #include "episervo/control/epipolar_smc_task.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/geometry/pose.h"
@@ -9,6 +11,17 @@
 
 namespace episervo {
 namespace sim {
+
+/// The epipole estimator's output at a camera frame (estimated source only).
+struct EstimateRecord {
+  bool frame = false;            ///< a camera frame was taken at this step (else the last measurement is held)
+  int points = 0;                ///< correspondences given to the estimator
+  int inliers = 0;               ///< inliers of the estimate
+  double sampson_rms_px = -1.0;  ///< RMS Sampson distance of the inliers [px]; -1: not computed
+  double parallax_ratio = -1.0;  ///< homography RMS / fundamental RMS (degeneracy test); -1: not computed
+  std::uint32_t flags = 0;       ///< EstimateFlag bits (epipole_sensor.h)
+  const char* refusal = "";      ///< name of the first refusing flag, "" when accepted
+};
 
 struct StepRecord {
   long step = 0;                 ///< control period index, from 0
@@ -24,6 +37,7 @@ struct StepRecord {
   robot::Twist commanded;        ///< what the law asked [m/s, rad/s]
   robot::Twist applied;          ///< after the actuator limits [m/s, rad/s]
   control::Law law = control::Law::Hold;
+  EstimateRecord estimate;       ///< estimated source: the frame's statistics (held between frames)
 };
 
 }  // namespace sim

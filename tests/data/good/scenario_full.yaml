@@ -18,6 +18,10 @@ epipoles:
   ransac_threshold_px: 1.5
   confidence: 0.99
   min_points: 12
+  degenerate_frames_to_stop: 5
+  min_parallax_ratio: 3
+  min_parallax_px: 0.25
+  rotation_tolerance: 0.07
 controller:
   focal_mm: 6.3
   d_m: 10

@@ -71,6 +71,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.N, b.controller.N);
   EXPECT_EQ(a.controller.singular_ecx_px, b.controller.singular_ecx_px);
   EXPECT_EQ(a.controller.boundary_layer_px, b.controller.boundary_layer_px);
+  EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
+  EXPECT_EQ(a.epipoles.min_parallax_ratio, b.epipoles.min_parallax_ratio);
+  EXPECT_EQ(a.epipoles.min_parallax_px, b.epipoles.min_parallax_px);
+  EXPECT_EQ(a.epipoles.rotation_tolerance, b.epipoles.rotation_tolerance);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
   EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
@@ -249,6 +253,9 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   const std::string full = io::resolvedScenarioYaml(s);
   for (const auto& doc : io::scenarioKeyDocs()) {
     if (doc.name == "name") continue;  // documented as the file's stem
+    // Analytic epipoles refuse image noise and outliers (they act on image points): this
+    // fixture sets both, so the default of epipoles.source is checked on its own below.
+    if (doc.name == "epipoles.source") continue;
     const sim::Scenario reset =
         io::loadScenario(dataPath("good/scenario_full.yaml"), {doc.name + "=" + doc.default_value});
     EXPECT_NE(io::resolvedScenarioYaml(reset), full) << doc.name;
@@ -277,6 +284,7 @@ TEST(ResolvedYaml, RoundTripOfAwkwardValues) {
   s.controller.kc = 0.1 + 0.2;
   s.controller.Th_rad = 1e-7;
   s.camera.noise_px = 1.0 / 7.0;
+  s.epipoles.source = sim::EpipolesConfig::Source::Estimated;
   s.sim.seed = 0;
   const std::string path = scratchFile("awkward.resolved.yaml", io::resolvedScenarioYaml(s));
   expectSameScenario(io::loadScenario(path), s);
@@ -321,7 +329,7 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
   // name, scene + robot 3 + camera 6 + epipoles 5 + controller 13 + sim 3 + output 4
-  EXPECT_EQ(docs.size(), 38u);
+  EXPECT_EQ(docs.size(), 42u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -374,18 +382,31 @@ TEST(KeyDocs, MarkdownTableListsEveryKey) {
 TEST(Overrides, ApplyAfterTheFile) {
   const sim::Scenario s = io::loadScenario(
       dataPath("good/scenario_full.yaml"),
-      {"robot.initial_pose=[7,-18,9.5]", "camera.noise_px=1.5", "epipoles.source=analytic", "sim.seed=42",
+      {"robot.initial_pose=[7,-18,9.5]", "camera.noise_px=1.5", "epipoles.estimator=essential", "sim.seed=42",
        "output.video=true", "camera.image_size_px=[320, 240]", "name=renamed"});
   EXPECT_EQ(s.robot.initial_pose.x, 7.0);
   EXPECT_EQ(s.robot.initial_pose.z, -18.0);
   EXPECT_EQ(s.robot.initial_pose.phi, 9.5 * sim::kDegToRad);
   EXPECT_EQ(s.camera.noise_px, 1.5);
-  EXPECT_EQ(s.epipoles.source, sim::EpipolesConfig::Source::Analytic);
+  EXPECT_EQ(s.epipoles.estimator, sim::EpipolesConfig::Estimator::Essential);
   EXPECT_EQ(s.sim.seed, 42u);
   EXPECT_TRUE(s.output.video);
   EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{320, 240}));
   EXPECT_EQ(s.name, "renamed");
   EXPECT_EQ(s.controller.kc, 0.5);  // from the file
+}
+
+TEST(Validate, NoiseAndOutliersNeedTheEstimatedSource) {
+  sim::Scenario s;
+  s.camera.noise_px = 1.0;
+  EXPECT_THROW(s.validate(), episervo::ConfigError);
+  s.epipoles.source = sim::EpipolesConfig::Source::Estimated;
+  EXPECT_NO_THROW(s.validate());
+  s.camera.outlier_ratio = 0.2;
+  EXPECT_NO_THROW(s.validate());
+  s.epipoles.source = sim::EpipolesConfig::Source::Analytic;
+  s.camera.noise_px = 0.0;
+  EXPECT_THROW(s.validate(), episervo::ConfigError);
 }
 
 TEST(Overrides, LaterOverridesWin) {

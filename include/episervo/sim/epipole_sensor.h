@@ -1,0 +1,83 @@
+#pragma once
+/// \file epipole_sensor.h
+/// \brief Epipoles from images: the teach-by-showing pipeline of one camera frame.
+///
+/// Target image (once, at construction): the scene's landmarks projected by the TRUE camera
+/// at the target pose (0, 0, 0), with pixel noise drawn once (the taught image is noisy too).
+/// Current image (every frame): the landmarks projected at the robot's true pose, visible
+/// ones only (in front, inside the image), matched with the target points by landmark id,
+/// then Gaussian noise `camera.noise_px` and a fraction `camera.outlier_ratio` replaced by
+/// random image points. The estimator (OpenCV, inside vision/) works with the camera the
+/// CONTROLLER believes (alpha_x,e = controller.focal_mm / camera.pixel_mm).
+/// Randomness: sim::Random streams 1 (current image) and 2 (target image) of `sim.seed`.
+/// The branch (cheirality) starts as the teach-by-showing one (target ahead, robot behind the
+/// target) and changes only when kBranchFrames consecutive accepted frames agree on the change.
+
+#include <cstdint>
+#include <string>
+
+#include "episervo/control/epipolar_smc_task.h"
+#include "episervo/sim/random.h"
+#include "episervo/sim/scenario.h"
+#include "episervo/sim/step_record.h"
+#include "episervo/vision/camera.h"
+#include "episervo/vision/epipole_estimator.h"
+#include "episervo/vision/scene.h"
+
+namespace episervo {
+namespace sim {
+
+/// Heading from an infinite homography (zero baseline): with x_t ~ H x_c and the believed
+/// intrinsics K, M = K^-1 H K is (up to scale) the rotation of the current camera in the
+/// target frame, R_y(-phi) for planar motion. Returns false unless M, scaled to det 1, is
+/// within `tolerance` (max abs entry of M^T M - I) of a rotation about the vertical axis.
+bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,
+                                   double& phi);
+
+class EpipoleSensor {
+public:
+  /// \throws ConfigError (key `scene`) if the scene has fewer than 8 landmarks seen by the target camera.
+  EpipoleSensor(const Scenario& scenario, const vision::Scene& scene);
+
+  /// Takes one frame at the robot's true pose: fills the measurement for the task and
+  /// the estimator's statistics. A refused estimate gives measurement.valid = false.
+  void measure(const geometry::Pose2& pose, control::EpipoleMeasurement& measurement, EstimateRecord& record);
+
+  std::size_t targetPointCount() const { return target_.size(); }
+  const vision::ImagePoints& targetPoints() const { return target_; }
+  const vision::Correspondences& lastCorrespondences() const { return matches_; }
+  const vision::EpipoleEstimate& lastEstimate() const { return estimate_; }
+
+private:
+  const vision::Scene& scene_;
+  vision::CameraModel true_camera_;
+  vision::CameraModel believed_camera_;
+  vision::EpipoleEstimator estimator_;
+  vision::ImageNoise noise_;
+  double rotation_tolerance_;
+  Random rng_current_;
+  vision::ImagePoints target_;
+  vision::ImagePoints current_;
+  vision::Correspondences matches_;
+  vision::EpipoleEstimate estimate_;
+  /// The branch passed to the task changes only after kBranchFrames consecutive frames agree:
+  /// one wrong cheirality vote (noise, outliers) must not flip the law's sign or latch arrival.
+  static constexpr int kBranchFrames = 3;
+  geometry::Branch branch_;
+  geometry::Branch candidate_;
+  int candidate_frames_ = 0;
+};
+
+/// Bits of EstimateRecord::flags (the `flags` column of log.csv).
+enum EstimateFlag : std::uint32_t {
+  kFlagTooFewPoints = 1u << 0,
+  kFlagWrongShape = 1u << 1,
+  kFlagDegenerate = 1u << 2,
+  kFlagEpipoleAtInfinity = 1u << 3,
+  kFlagBranchAmbiguous = 1u << 4,
+  kFlagLmedsFallback = 1u << 5,  ///< information only: FM_RANSAC ran LMedS (< 15 points)
+  kFlagRotationOnly = 1u << 6,   ///< degenerate with a rotation-only homography: heading measured (no parallax left)
+};
+
+}  // namespace sim
+}  // namespace episervo

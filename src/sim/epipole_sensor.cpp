@@ -1,0 +1,129 @@
+#include "episervo/sim/epipole_sensor.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace episervo {
+namespace sim {
+
+namespace {
+vision::EstimatorMethod methodOf(EpipolesConfig::Estimator e) {
+  switch (e) {
+    case EpipolesConfig::Estimator::Fm8Point: return vision::EstimatorMethod::Fm8Point;
+    case EpipolesConfig::Estimator::FmRansac: return vision::EstimatorMethod::FmRansac;
+    case EpipolesConfig::Estimator::UsacMagsac: return vision::EstimatorMethod::UsacMagsac;
+    case EpipolesConfig::Estimator::UsacAccurate: return vision::EstimatorMethod::UsacAccurate;
+    case EpipolesConfig::Estimator::Essential: return vision::EstimatorMethod::Essential;
+  }
+  return vision::EstimatorMethod::Fm8Point;
+}
+
+vision::EstimatorOptions optionsOf(const EpipolesConfig& c) {
+  vision::EstimatorOptions o;
+  o.method = methodOf(c.estimator);
+  o.ransac_threshold_px = c.ransac_threshold_px;
+  o.confidence = c.confidence;
+  o.min_points = c.min_points;
+  o.min_parallax_ratio = c.min_parallax_ratio;
+  o.min_parallax_px = c.min_parallax_px;
+  return o;
+}
+}  // namespace
+
+EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
+    : scene_(scene),
+      true_camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+      believed_camera_(sc.controller.focal_mm / sc.camera.pixel_mm, sc.controller.focal_mm / sc.camera.pixel_mm,
+                       sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+      estimator_(optionsOf(sc.epipoles)),
+      noise_{sc.camera.noise_px, sc.camera.outlier_ratio},
+      rotation_tolerance_(sc.epipoles.rotation_tolerance),
+      rng_current_(sc.sim.seed, 1) {
+  vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
+  if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.min_points))
+    throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +
+                                   " landmarks; estimated epipoles need at least " +
+                                   std::to_string(std::max(8, sc.epipoles.min_points)));
+  Random rng_target(sc.sim.seed, 2);
+  vision::addPixelNoise(target_.pixels, noise_.sigma_px, rng_target);
+  const std::size_t n = scene.landmarks.size();
+  current_.ids.reserve(n);
+  current_.pixels.reserve(n);
+  current_.depths.reserve(n);
+  matches_.ids.reserve(n);
+  matches_.current.reserve(n);
+  matches_.target.reserve(n);
+  matches_.is_outlier.reserve(n);
+}
+
+void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& rec) {
+  vision::projectLandmarks(scene_, pose, true_camera_, current_);
+  vision::matchCorrespondences(current_, target_, matches_);
+  vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
+  const vision::EstimatorStats st = estimator_.estimate(matches_, believed_camera_, estimate_);
+
+  rec.frame = true;
+  rec.points = static_cast<int>(st.points_given);
+  rec.inliers = static_cast<int>(st.inliers);
+  rec.sampson_rms_px = st.sampson_rms_px;
+  rec.parallax_ratio = st.parallax_ratio;
+  rec.flags = (st.too_few_points ? kFlagTooFewPoints : 0u) | (st.wrong_shape ? kFlagWrongShape : 0u) |
+              (st.degenerate ? kFlagDegenerate : 0u) | (st.epipole_at_infinity ? kFlagEpipoleAtInfinity : 0u) |
+              (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u);
+  rec.refusal = st.refusalReason();
+
+  m.valid = st.accepted() && std::isfinite(estimate_.epipoles.ecx) && std::isfinite(estimate_.epipoles.etx);
+  m.rotation_only = false;
+  if (m.valid) {
+    m.e = estimate_.epipoles;
+    const geometry::Branch& b = estimate_.branch;
+    const bool same_as_current =
+        b.target_in_front == branch_.target_in_front && b.current_behind_target == branch_.current_behind_target;
+    const bool same_as_candidate = b.target_in_front == candidate_.target_in_front &&
+                                   b.current_behind_target == candidate_.current_behind_target;
+    if (same_as_current) {
+      candidate_frames_ = 0;
+    } else {
+      candidate_frames_ = same_as_candidate ? candidate_frames_ + 1 : 1;
+      candidate_ = b;
+      if (candidate_frames_ >= kBranchFrames) {
+        branch_ = b;
+        candidate_frames_ = 0;
+      }
+    }
+    m.branch = branch_;
+  } else if (st.degenerate && !st.too_few_points) {
+    // No parallax: if the homography is a rotation, the camera centre is at the target's and
+    // the heading is still measured (the terminal rotation needs nothing else).
+    double phi = 0.0;
+    if (headingFromInfiniteHomography(estimate_.H, believed_camera_.K(), rotation_tolerance_, phi)) {
+      m.valid = true;
+      m.rotation_only = true;
+      m.phi = phi;
+      rec.flags |= kFlagRotationOnly;
+      rec.refusal = "";
+    }
+  }
+}
+
+bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,
+                                   double& phi) {
+  if (!H.allFinite() || H.isZero(0.0)) return false;
+  Eigen::Matrix3d M = K.inverse() * H * K;
+  const double det = M.determinant();
+  if (!(std::fabs(det) > 1e-12)) return false;
+  M /= std::cbrt(det);  // det(M) = 1, and the sign of a proper rotation
+  const double off_plane = std::max({std::fabs(M(0, 1)), std::fabs(M(1, 0)), std::fabs(M(1, 2)),
+                                     std::fabs(M(2, 1)), std::fabs(M(1, 1) - 1.0)});
+  const double orthogonality = (M.transpose() * M - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (off_plane > tolerance || orthogonality > tolerance) return false;
+  // R_y(-phi) = [cos 0 -sin; 0 1 0; sin 0 cos] (geometry::cameraPoseInWorld).
+  phi = std::atan2(M(2, 0) - M(0, 2), M(0, 0) + M(2, 2));
+  return std::isfinite(phi);
+}
+
+}  // namespace sim
+}  // namespace episervo
