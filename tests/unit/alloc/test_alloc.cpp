@@ -1,0 +1,426 @@
+// No allocation in the inner loop (DESIGN.md; README: "computeControlLaw allocates nothing").
+//
+// This binary replaces the global operator new / new[] / delete (every overload, aligned and
+// nothrow included) and interposes malloc, calloc, realloc and the aligned C allocators (glibc:
+// the executable's definitions take precedence, and they forward to __libc_*), so that C-level
+// allocations by ViSP (vpArray2D uses malloc/realloc) are counted too. Counting is per thread and
+// only inside a Counting scope; the first counted allocation's stack is recorded and printed
+// when a test fails, so the failure says where the allocation happened.
+#include <cxxabi.h>
+#include <dlfcn.h>
+#include <execinfo.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <new>
+#include <sstream>
+#include <string>
+
+#include "episervo/control/epipolar_smc_task.h"
+#include "episervo/geometry/epipoles.h"
+#include "episervo/io/scene_yaml.h"
+#include "episervo/sim/scenario.h"
+#include "episervo/sim/simulation.h"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
+
+namespace {
+
+struct Counters {
+  long news = 0;     ///< operator new / new[] calls
+  long mallocs = 0;  ///< malloc, calloc, realloc, aligned C allocations
+  long total() const { return news + mallocs; }
+};
+
+thread_local bool t_counting = false;
+thread_local bool t_in_hook = false;
+thread_local Counters t_counters;
+thread_local void* t_first_stack[48];
+thread_local int t_first_depth = 0;
+thread_local const char* t_first_kind = "";
+
+/// Optional census of allocation sites: allocations grouped by the innermost caller that
+/// lives in this executable (episervo's code is linked in statically; ViSP, OpenCV and the
+/// C++ library are shared), with one example stack per site. Fixed storage: no allocation.
+struct Site {
+  void* function = nullptr;  ///< start of the innermost function of this executable on the stack
+  long count = 0;
+  void* stack[24];
+  int depth = 0;
+};
+constexpr int kSites = 64;
+thread_local bool t_census = false;
+thread_local Site t_sites[kSites];
+thread_local long t_unattributed = 0;
+
+void* executableBase() {
+  static void* base = [] {
+    Dl_info info{};
+    dladdr(reinterpret_cast<void*>(&executableBase), &info);
+    return info.dli_fbase;
+  }();
+  return base;
+}
+
+void recordSite() {
+  void* stack[24];
+  const int depth = backtrace(stack, 24);
+  for (int i = 3; i < depth; ++i) {  // 0: recordSite, 1: noteAllocation, 2: the allocator
+    Dl_info info{};
+    if (!dladdr(stack[i], &info) || info.dli_fbase != executableBase() || !info.dli_saddr) continue;
+    for (Site& site : t_sites) {
+      if (site.function == info.dli_saddr || site.function == nullptr) {
+        if (site.function == nullptr) {
+          site.function = info.dli_saddr;
+          site.depth = depth;
+          std::memcpy(site.stack, stack, sizeof(void*) * static_cast<std::size_t>(depth));
+        }
+        ++site.count;
+        return;
+      }
+    }
+    break;
+  }
+  ++t_unattributed;
+}
+
+inline void noteAllocation(bool is_new) {
+  if (!t_counting || t_in_hook) return;
+  t_in_hook = true;
+  (is_new ? t_counters.news : t_counters.mallocs)++;
+  if (t_counters.total() == 1) {
+    t_first_kind = is_new ? "operator new" : "malloc family";
+    t_first_depth = backtrace(t_first_stack, 48);
+  }
+  if (t_census) recordSite();
+  t_in_hook = false;
+}
+
+void* newImpl(std::size_t n) {
+  noteAllocation(true);
+  void* p = __libc_malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+void* newAligned(std::size_t n, std::align_val_t a) {
+  noteAllocation(true);
+  void* p = __libc_memalign(static_cast<std::size_t>(a), n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+/// Counts the allocations of this thread while alive.
+class Counting {
+public:
+  Counting() {
+    t_counters = Counters{};
+    t_first_depth = 0;
+    t_counting = true;
+  }
+  ~Counting() { t_counting = false; }
+  Counters counters() const { return t_counters; }
+};
+
+/// A stack, symbolised and demangled, one frame a line.
+std::string stackText(void* const* stack, int depth, int first = 0) {
+  std::ostringstream out;
+  char** symbols = backtrace_symbols(stack, depth);
+  for (int i = first; i < depth && symbols; ++i) {
+    std::string line = symbols[i];
+    const auto open = line.find('('), plus = line.find('+', open);
+    if (open != std::string::npos && plus != std::string::npos && plus > open + 1) {
+      const std::string mangled = line.substr(open + 1, plus - open - 1);
+      int status = 0;
+      char* demangled = abi::__cxa_demangle(mangled.c_str(), nullptr, nullptr, &status);
+      if (status == 0 && demangled) line = line.substr(0, open + 1) + demangled + line.substr(plus);
+      std::free(demangled);
+    }
+    out << "  #" << i << " " << line << "\n";
+  }
+  std::free(symbols);
+  return out.str();
+}
+
+/// The first counted allocation's stack, for failure messages.
+std::string firstAllocationStack() {
+  if (t_first_depth == 0) return "(no allocation)";
+  return std::string("first allocation (") + t_first_kind + "):\n" + stackText(t_first_stack, t_first_depth);
+}
+
+/// The census: sites by count, each with the name of its innermost episervo-side function.
+std::string censusText(long frames) {
+  std::vector<const Site*> sites;
+  for (const Site& site : t_sites) {
+    if (site.function) sites.push_back(&site);
+  }
+  std::sort(sites.begin(), sites.end(), [](const Site* a, const Site* b) { return a->count > b->count; });
+  std::ostringstream out;
+  for (const Site* site : sites) {
+    void* f = site->function;
+    std::string name = stackText(&f, 1);
+    out << "  " << static_cast<double>(site->count) / static_cast<double>(frames) << " per frame in"
+        << name.substr(name.find(' ', 2)) << "    example stack:\n" << stackText(site->stack, std::min(site->depth, 12), 3);
+  }
+  if (t_unattributed) out << "  " << t_unattributed << " not attributed\n";
+  return out.str();
+}
+
+/// backtrace() allocates on its first call (it loads libgcc_s): do that outside any count.
+const bool kBacktraceReady = [] {
+  void* frames[4];
+  return backtrace(frames, 4) > 0;
+}();
+
+}  // namespace
+
+// ---- the replacements -------------------------------------------------------------------
+void* operator new(std::size_t n) { return newImpl(n); }
+void* operator new[](std::size_t n) { return newImpl(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  noteAllocation(true);
+  return __libc_malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  noteAllocation(true);
+  return __libc_malloc(n ? n : 1);
+}
+void* operator new(std::size_t n, std::align_val_t a) { return newAligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return newAligned(n, a); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  noteAllocation(true);
+  return __libc_memalign(static_cast<std::size_t>(a), n ? n : 1);
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  noteAllocation(true);
+  return __libc_memalign(static_cast<std::size_t>(a), n ? n : 1);
+}
+void operator delete(void* p) noexcept { __libc_free(p); }
+void operator delete[](void* p) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { __libc_free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { __libc_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { __libc_free(p); }
+
+extern "C" {
+void* malloc(std::size_t n) {
+  noteAllocation(false);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  noteAllocation(false);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  noteAllocation(false);
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t alignment, std::size_t n) {
+  noteAllocation(false);
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) {
+  noteAllocation(false);
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  noteAllocation(false);
+  void* p = __libc_memalign(alignment, n);
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}
+
+// ---- the tests --------------------------------------------------------------------------
+namespace {
+
+namespace ec = episervo::control;
+namespace eg = episervo::geometry;
+namespace es = episervo::sim;
+
+constexpr double kDeg = M_PI / 180.0;
+
+void* volatile g_sink = nullptr;  // stores to it keep the compiler from eliding allocations
+
+// The counters must see what they are meant to see, or a zero below would prove nothing.
+TEST(AllocationCounter, SeesNewAndMalloc) {
+  ASSERT_TRUE(kBacktraceReady);
+  Counters c;
+  {
+    Counting counting;
+    int* p = new int(3);
+    g_sink = p;
+    void* q = std::malloc(16);
+    g_sink = q;
+    std::string s(100, 'x');  // std::allocator -> operator new
+    g_sink = &s[0];
+    delete p;
+    std::free(q);
+    c = counting.counters();
+  }
+  EXPECT_EQ(c.news, 2);
+  EXPECT_EQ(c.mallocs, 1);
+  EXPECT_NE(firstAllocationStack().find("operator new"), std::string::npos) << firstAllocationStack();
+}
+
+ec::EpipoleMeasurement measure(const eg::Pose2& pose, double alpha = 600.0) {
+  ec::EpipoleMeasurement m;
+  m.e = eg::analyticEpipoles(pose, alpha);
+  m.branch = eg::analyticBranch(pose);
+  return m;
+}
+
+// computeControlLaw under every law: decoupling, bounded (on the singularity), terminal (t > T,
+// and after arrival), hold (invalid and non-finite measurements); 100 000 calls after one warm-up round.
+TEST(Allocations, ComputeControlLawAllocatesNothingAfterWarmUp) {
+  ec::EpipolarSmcTask task;
+  task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}));
+  const eg::Pose2 decoupling{-3.0, -8.0, -30.0 * kDeg};
+  const eg::Pose2 bounded{-3.0, -8.0, std::atan2(-3.0, 8.0)};  // camera axis through the target
+  ec::EpipoleMeasurement invalid = measure(decoupling);
+  invalid.valid = false;
+  ec::EpipoleMeasurement infinite = measure(decoupling);
+  infinite.e.ecx = HUGE_VAL;
+  struct Call {
+    double t;
+    ec::EpipoleMeasurement m;
+    ec::Law law;
+  };
+  const Call calls[] = {{10.0, measure(decoupling), ec::Law::Decoupling},
+                        {10.0, measure(bounded), ec::Law::Bounded},
+                        {110.0, measure(decoupling), ec::Law::Terminal},
+                        {10.0, invalid, ec::Law::Hold},
+                        {10.0, infinite, ec::Law::Hold}};
+  for (const auto& c : calls) {
+    task.computeControlLaw(c.t, c.m);
+    ASSERT_EQ(task.getLaw(), c.law) << ec::toString(c.law);
+  }
+  Counters counted;
+  double sink = 0.0;
+  {
+    Counting counting;
+    for (int i = 0; i < 100000; ++i) {
+      const Call& c = calls[i % 5];
+      const vpColVector& u = task.computeControlLaw(c.t + 1e-4 * (i % 7), c.m);
+      sink += u[0] + u[1] + task.getError()[0] + task.getReference().ecx;
+    }
+    counted = counting.counters();
+  }
+  EXPECT_TRUE(std::isfinite(sink));
+  EXPECT_EQ(counted.total(), 0) << counted.news << " operator new, " << counted.mallocs << " malloc\n"
+                                << firstAllocationStack();
+}
+
+es::Scenario analyticScenario(const eg::Pose2& pose) {
+  es::Scenario sc;
+  sc.robot.initial_pose = pose;
+  return sc;
+}
+
+// The whole loop of Simulation::step with one preallocated StepRecord: Fig. 2 (a, b, c) and
+// Fig. 4 (a singular start), analytic epipoles, 120 s at 10 ms; the first 10 periods are warm-up.
+TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
+  const eg::Pose2 starts[] = {{-3.0, -8.0, -30.0 * kDeg},
+                              {-4.0, -14.0, 0.0},
+                              {7.0, -18.0, 9.0 * kDeg},
+                              {-5.0, -12.0, std::atan2(-5.0, 12.0)}};
+  for (const auto& start : starts) {
+    es::Simulation sim(analyticScenario(start));
+    es::StepRecord r;
+    for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
+    Counters counted;
+    long steps = 0;
+    {
+      Counting counting;
+      while (sim.step(r)) ++steps;
+      counted = counting.counters();
+    }
+    EXPECT_EQ(steps, 12001 - 10);
+    EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg << "): "
+                                  << counted.news << " operator new, " << counted.mallocs << " malloc\n"
+                                  << firstAllocationStack();
+  }
+}
+
+// run() allocates a fixed amount (its statistics, the scenario name), independent of the number of periods.
+TEST(Allocations, RunAllocationsDoNotGrowWithTheDuration) {
+  long counts[2] = {0, 0};
+  const double durations[2] = {20.0, 120.0};
+  for (int k = 0; k < 2; ++k) {
+    es::Scenario sc = analyticScenario({7.0, -18.0, 9.0 * kDeg});
+    sc.sim.duration_s = durations[k];
+    es::Simulation sim(sc);
+    long rows = 0;
+    const std::function<void(const es::StepRecord&)> observer = [&rows](const es::StepRecord&) { ++rows; };
+    {
+      Counting counting;
+      sim.run(observer);
+      counts[k] = counting.counters().total();
+    }
+    EXPECT_EQ(rows, static_cast<long>(durations[k] / 0.01 + 0.5) + 1);
+  }
+  EXPECT_EQ(counts[0], counts[1]) << "20 s: " << counts[0] << ", 120 s: " << counts[1] << "\n" << firstAllocationStack();
+}
+
+// Estimated epipoles (scenes/default.yaml, sigma = 1 px, 2 s = 60 frames): a camera frame
+// allocates (the projection builds ViSP objects per landmark, OpenCV's estimator allocates its
+// matrices), the periods between frames must not. The allocations per frame and their sites
+// (innermost episervo-side caller, with an example stack) are printed and recorded as test
+// properties; only the periods between frames are held to zero.
+TEST(Allocations, EstimatedSourceAllocatesOnlyAtCameraFrames) {
+  const episervo::vision::Scene scene = episervo::io::loadScene(std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml");
+  es::Scenario sc = analyticScenario({-3.0, -8.0, -30.0 * kDeg});
+  sc.epipoles.source = es::EpipolesConfig::Source::Estimated;
+  sc.camera.noise_px = 1.0;
+  sc.sim.duration_s = 2.0;
+  es::Simulation sim(sc, &scene);
+  es::StepRecord r;
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
+  long frames = 0, frame_allocations = 0, other_allocations = 0;
+  std::string first_other;
+  t_census = true;
+  while (true) {
+    Counters c;
+    bool more = false;
+    {
+      Counting counting;
+      more = sim.step(r);
+      c = counting.counters();
+    }
+    if (!more) break;
+    if (r.estimate.frame) {
+      ++frames;
+      frame_allocations += c.total();
+    } else {
+      if (c.total() > 0 && first_other.empty()) first_other = firstAllocationStack();
+      other_allocations += c.total();
+    }
+  }
+  ASSERT_GT(frames, 0);
+  RecordProperty("frames", static_cast<int>(frames));
+  RecordProperty("allocations_per_frame", static_cast<int>(frame_allocations / frames));
+  std::printf("estimated source: %ld frames, %.1f allocations per frame, %ld between frames\n", frames,
+              static_cast<double>(frame_allocations) / static_cast<double>(frames), other_allocations);
+  t_census = false;
+  if (frame_allocations > 0) std::printf("allocation sites (innermost episervo-side caller):\n%s", censusText(frames).c_str());
+  EXPECT_EQ(other_allocations, 0) << first_other;
+}
+
+}  // namespace
