@@ -1,0 +1,118 @@
+// episervo reproduce --quick: every run of Section VI, the comparison figures and report.md.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "episervo/io/plots.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+Result runEpiservo(const std::string& args) {
+  const std::string cmd = std::string(EPISERVO_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int st = pclose(pipe);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+bool isPng(const fs::path& p) {
+  const std::string s = readFile(p);
+  return s.size() > 8 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+fs::path tempDir(const std::string& tag) {
+  std::string pattern = (fs::temp_directory_path() / ("episervo-repro-" + tag + "-XXXXXX")).string();
+  if (!mkdtemp(pattern.data())) return {};
+  return pattern;
+}
+
+}  // namespace
+
+TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
+  if (!episervo::io::gnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed";
+  const fs::path tmp = tempDir("quick");
+  ASSERT_FALSE(tmp.empty());
+  const fs::path out = tmp / "out";
+  const Result r = runEpiservo("reproduce --quick --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+
+  const std::string report = readFile(out / "report.md");
+  EXPECT_NE(report.find("Table I"), std::string::npos);
+  EXPECT_NE(report.find("(1) Crossing"), std::string::npos);
+  EXPECT_NE(report.find("(4) Image noise"), std::string::npos);
+
+  for (const char* prefix : {"fig2", "fig2_estimated", "fig4", "fig5", "fig6"})
+    for (const char* kind : {"_paths.png", "_epipoles.png"}) {
+      const fs::path f = out / "figures" / (std::string(prefix) + kind);
+      EXPECT_TRUE(isPng(f)) << f;
+      EXPECT_NE(report.find("figures/" + f.filename().string()), std::string::npos) << f;
+    }
+  for (const char* f : {"fig3_states.png", "fig3_inputs.png"}) {
+    EXPECT_TRUE(isPng(out / "figures" / f)) << f;
+    EXPECT_NE(report.find(std::string("figures/") + f), std::string::npos) << f;
+  }
+
+  const std::vector<std::string> analytic = {"fig2_a",       "fig2_b",       "fig2_c",       "fig4_a",
+                                             "fig4_b",       "table1_f4_d8", "table1_f6_d8", "table1_f8_d8",
+                                             "table1_f6_d15", "table1_f6_d20"};
+  const std::vector<std::string> estimated = {"fig2_a_estimated", "fig2_b_estimated", "fig2_c_estimated",
+                                              "fig6_noise"};
+  for (const auto& group : {analytic, estimated})
+    for (const auto& c : group) {
+      const fs::path run = out / "runs" / c;
+      ASSERT_TRUE(fs::exists(run / "summary.json")) << c;
+      EXPECT_TRUE(isPng(run / "plots" / "path.png")) << c;
+      EXPECT_NE(report.find("`" + c + "`"), std::string::npos) << c;
+    }
+  for (const auto& c : analytic) {
+    const auto j = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
+    EXPECT_TRUE(j.at("converged").get<bool>()) << c;
+  }
+  // Quick mode: the runs used dt = 20 ms.
+  const auto j = nlohmann::json::parse(readFile(out / "runs" / "fig2_a" / "summary.json"));
+  EXPECT_EQ(j.at("steps").get<long>(), 6001);
+
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+}
+
+TEST(Reproduce, BadSourceDirIsBadInput) {
+  const fs::path tmp = tempDir("bad");
+  ASSERT_FALSE(tmp.empty());
+  const Result r = runEpiservo("reproduce --quick --source-dir " + (tmp / "nowhere").string() + " --out " +
+                               (tmp / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("config/scenarios"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(tmp / "out" / "report.md"));
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+}
