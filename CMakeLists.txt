@@ -31,3 +31,8 @@ if(EPISERVO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+option(EPISERVO_BUILD_FUZZERS "Build the libFuzzer targets of the loaders (clang; src/scripts/ci-fuzz.sh)" OFF)
+if(EPISERVO_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

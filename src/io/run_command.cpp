@@ -7,10 +7,15 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <memory>
 
+#include "episervo/io/plots.h"
+#include "episervo/io/run_images.h"
 #include "episervo/io/run_writer.h"
 #include "episervo/io/scenario_yaml.h"
+#include "episervo/io/scene_yaml.h"
 #include "episervo/io/yaml_strict.h"
+#include "episervo/sim/epipole_sensor.h"  // lastCorrespondences() for run images
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
 
@@ -49,24 +54,55 @@ private:
 
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err, sim::RunSummary* summary_out) {
   try {
-    const sim::Scenario scenario = loadScenario(options.scenario_path, options.overrides);
+    KeyOrigins origins;
+    const sim::Scenario scenario = loadScenario(options.scenario_path, options.overrides, origins);
+    const bool estimated = scenario.epipoles.source == sim::EpipolesConfig::Source::Estimated;
+    vision::Scene scene;
+    if (!scenario.scene.empty()) {
+      scene = loadScene(scenario.scene);
+      if (estimated) validateSceneForEstimation(scene, scenario.scene);
+    } else if (estimated) {
+      const auto it = origins.find("epipoles.source");
+      throw InputError(it != origins.end() ? it->second.file : options.scenario_path,
+                       it != origins.end() ? it->second.line : 0, "scene",
+                       "epipoles.source: estimated needs a scene file (key `scene`)");
+    }
     const std::string out_dir =
         options.out_dir.empty() ? (std::filesystem::path("out") / scenario.name).string() : options.out_dir;
     AtomicOutputDir dir(out_dir);
     saveScenario(scenario, dir.file("config.resolved.yaml"));
 
     const auto start = std::chrono::steady_clock::now();
-    sim::Simulation simulation(scenario);
+    std::unique_ptr<sim::Simulation> sim_ptr;
+    try {
+      sim_ptr = std::make_unique<sim::Simulation>(scenario, scenario.scene.empty() ? nullptr : &scene);
+    } catch (const ConfigError& e) {
+      throw locateConfigError(e, options.scenario_path, origins);
+    }
+    sim::Simulation& simulation = *sim_ptr;
+    std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4
+    if (scenario.output.images != sim::OutputConfig::Images::Off)
+      images = std::make_unique<RunImageWriter>(scenario, scene, dir.tempPath(), scenario.scene, err);
     LogWriter log(dir.file("log.csv"));
     Progress progress(options.progress, simulation.stepCount());
     const sim::RunSummary summary = simulation.run([&](const sim::StepRecord& r) {
       log.write(r);
       progress.update(r.step, r.t);
+      if (images) images->record(r, simulation.sensor() ? &simulation.sensor()->lastCorrespondences() : nullptr);
     });
     log.close();
+    if (images) images->finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.finish();
     writeTextFile(dir.file("summary.json"), summaryJson(summary, wall));
+    if (scenario.output.plots) {
+      // The run is complete: a plot failure (e.g. no gnuplot) is a warning, not a lost run.
+      try {
+        writeRunPlots(dir.tempPath(), PlotOptions());
+      } catch (const std::exception& e) {
+        err << "episervo: warning: no plots: " << e.what() << "\n";
+      }
+    }
     dir.commit();
 
     out << scenario.name << ": " << (summary.converged ? "converged" : "did not converge")

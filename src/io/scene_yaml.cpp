@@ -234,6 +234,11 @@ void validateSceneForEstimation(const vision::Scene& scene, const std::string& p
       points(static_cast<Eigen::Index>(i), j) = scene.landmarks[i].position[static_cast<std::size_t>(j)];
   }
   const Eigen::MatrixXd centred = points.rowwise() - points.colwise().mean();
+  // Eigen's JacobiSVD leaves the singular values uninitialised for a non-finite matrix.
+  if (!centred.allFinite()) {
+    fail_here("expected landmark coordinates small enough for their centroid and spread to be finite "
+              "(they overflow)");
+  }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
   const Eigen::VectorXd s = svd.singularValues();
   if (!(s(0) > 0.0) || s(2) < 1e-6 * s(0)) {

@@ -3,6 +3,7 @@
 
 #include "episervo/io/yaml_strict.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -23,10 +24,33 @@ namespace io {
 
 namespace {
 
+/// \p text with control characters escaped (`\n`, `\x01`), so that what() is one line
+/// even when a key, a file name or a `--set` value holds a newline.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else if (ch == '\t') {
+      out += "\\t";
+    } else if (ch == '\r') {
+      out += "\\r";
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 std::string formatWhat(const std::string& file, int line, const std::string& key, const std::string& message) {
-  std::string what = file + ":" + std::to_string(line) + ": ";
-  if (!key.empty()) what += key + ": ";
-  return what + message;
+  std::string what = oneLine(file) + ":" + std::to_string(line) + ": ";
+  if (!key.empty()) what += oneLine(key) + ": ";
+  return what + oneLine(message);
 }
 
 int lineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
@@ -35,53 +59,122 @@ std::string joinPath(const std::string& parent, const std::string& name) {
   return parent.empty() ? name : parent + "." + name;
 }
 
-YamlValue convert(const YAML::Node& node, const std::string& file, const std::string& path) {
-  YamlValue value;
-  value.line = lineOf(node.Mark());
-  switch (node.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-      value.kind = YamlValue::Kind::Null;
-      break;
-    case YAML::NodeType::Scalar:
-      value.kind = YamlValue::Kind::Scalar;
-      value.scalar = node.Scalar();
-      // yaml-cpp tags a plain (unquoted, untagged) scalar "?"; quoted and block scalars get "!".
-      value.plain = node.Tag() == "?";
-      break;
-    case YAML::NodeType::Sequence: {
-      value.kind = YamlValue::Kind::Sequence;
-      std::size_t index = 0;
-      for (const auto& item : node) {
-        value.items.push_back(convert(item, file, path + "[" + std::to_string(index) + "]"));
-        ++index;
-      }
-      break;
+/// Converts a yaml-cpp node tree into YamlValue. yaml-cpp shares an aliased node between
+/// its anchor and every `*alias`, so the tree it builds can be a graph; the copy made here
+/// refuses a node that contains itself (`a: &x [*x]`, which would recurse without end) and
+/// stops at kMaxNodes nodes (nested aliases can expand exponentially: "billion laughs").
+class Converter {
+public:
+  static constexpr std::size_t kMaxNodes = 1000000;
+
+  explicit Converter(const std::string& file) : file_(file) {}
+
+  YamlValue convert(const YAML::Node& node, const std::string& path) {
+    YamlValue value;
+    value.line = lineOf(node.Mark());
+    if (++nodes_ > kMaxNodes) {
+      throw InputError(file_, value.line, path,
+                       "expected at most " + std::to_string(kMaxNodes) +
+                           " values in the document (nested aliases expand to more)");
     }
-    case YAML::NodeType::Map: {
-      value.kind = YamlValue::Kind::Map;
-      std::map<std::string, int> first_line;
-      // yaml-cpp keeps both entries of a duplicated key in the map's iteration order.
-      for (auto it = node.begin(); it != node.end(); ++it) {
-        const int key_line = lineOf(it->first.Mark());
-        if (!it->first.IsScalar()) {
-          throw InputError(file, key_line, path, "expected a plain scalar as a map key, got a list or a map");
-        }
-        const std::string key = it->first.Scalar();
-        const std::string child_path = joinPath(path, key);
-        const auto seen = first_line.find(key);
-        if (seen != first_line.end()) {
-          throw InputError(file, key_line, child_path,
-                           "duplicate key (first given on line " + std::to_string(seen->second) + ")");
-        }
-        first_line.emplace(key, key_line);
-        value.entries.push_back(YamlEntry{key, key_line, convert(it->second, file, child_path)});
+    for (const auto& ancestor : ancestors_) {
+      if (ancestor.first->is(node)) {
+        throw InputError(file_, value.line, path, "an alias refers to a node that contains it (`" + ancestor.second +
+                                                      "`): the value would be infinite");
       }
-      break;
     }
+    ancestors_.emplace_back(&node, path.empty() ? std::string("the document") : path);
+    switch (node.Type()) {
+      case YAML::NodeType::Undefined:
+      case YAML::NodeType::Null:
+        value.kind = YamlValue::Kind::Null;
+        break;
+      case YAML::NodeType::Scalar:
+        value.kind = YamlValue::Kind::Scalar;
+        value.scalar = node.Scalar();
+        // yaml-cpp tags a plain (unquoted, untagged) scalar "?"; quoted and block scalars get "!".
+        value.plain = node.Tag() == "?";
+        break;
+      case YAML::NodeType::Sequence: {
+        value.kind = YamlValue::Kind::Sequence;
+        std::size_t index = 0;
+        for (const auto& item : node) {
+          value.items.push_back(convert(item, path + "[" + std::to_string(index) + "]"));
+          ++index;
+        }
+        break;
+      }
+      case YAML::NodeType::Map: {
+        value.kind = YamlValue::Kind::Map;
+        std::map<std::string, int> first_line;
+        // yaml-cpp keeps both entries of a duplicated key in the map's iteration order.
+        for (auto it = node.begin(); it != node.end(); ++it) {
+          const int key_line = lineOf(it->first.Mark());
+          if (!it->first.IsScalar()) {
+            throw InputError(file_, key_line, path, "expected a plain scalar as a map key, got a list or a map");
+          }
+          const std::string key = it->first.Scalar();
+          const std::string child_path = joinPath(path, key);
+          const auto seen = first_line.find(key);
+          if (seen != first_line.end()) {
+            throw InputError(file_, key_line, child_path,
+                             "duplicate key (first given on line " + std::to_string(seen->second) + ")");
+          }
+          first_line.emplace(key, key_line);
+          value.entries.push_back(YamlEntry{key, key_line, convert(it->second, child_path)});
+        }
+        break;
+      }
+    }
+    ancestors_.pop_back();
+    return value;
   }
-  return value;
-}
+
+private:
+  const std::string& file_;
+  std::size_t nodes_ = 0;
+  std::vector<std::pair<const YAML::Node*, std::string>> ancestors_;  ///< the nodes being converted, with their paths
+};
+
+/// Counts the documents of a stream and where each starts, without building them.
+/// YAML::LoadAll() of yaml-cpp 0.7 never returns (and allocates without bound) when a `,`
+/// stands outside a flow collection, e.g. a file holding just `,`: the parser reports an
+/// empty document without consuming the token, again and again (jbeder/yaml-cpp#1040,
+/// fixed upstream by PR #1319, after 0.8). Here a document that starts where the previous
+/// one started ends the count.
+class DocumentCounter : public YAML::EventHandler {
+public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    roots.push_back(mark);
+    depth_ = 0;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+    ++depth_;
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+    ++depth_;
+  }
+  void OnMapEnd() override { --depth_; }
+
+  std::vector<YAML::Mark> starts;  ///< where each document starts (its first token)
+  std::vector<YAML::Mark> roots;   ///< where each document's root node starts
+
+private:
+  void node(const YAML::Mark& mark) {
+    if (depth_ == 0) roots.back() = mark;
+  }
+  int depth_ = 0;
+};
 
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -189,19 +282,34 @@ void fail(const Location& where, const std::string& message) {
 }
 
 YamlValue parseYamlString(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    // First count the documents with a guarded loop (not YAML::LoadAll(), see DocumentCounter),
+    // then build the one document.
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    while (parser.HandleNextDocument(counter)) {
+      const auto& starts = counter.starts;
+      if (starts.size() >= 2 && starts[starts.size() - 1].pos == starts[starts.size() - 2].pos) {
+        const YAML::Mark& stuck = starts.back();
+        const std::size_t pos = stuck.pos >= 0 ? static_cast<std::size_t>(stuck.pos) : text.size();
+        const std::string what = pos < text.size() ? "`" + text.substr(pos, 1) + "`" : "text";
+        throw InputError(file, lineOf(stuck), "", "invalid YAML: unexpected " + what +
+                                                      " (a `,` outside a [list] or {map}?)");
+      }
+    }
+    if (counter.starts.empty()) return YamlValue{};
+    if (counter.starts.size() > 1) {
+      throw InputError(file, lineOf(counter.roots[1]), "", "expected one YAML document, got " +
+                                                                std::to_string(counter.starts.size()));
+    }
+    document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file, lineOf(e.mark), "", "invalid YAML: " + e.msg);
   }
-  if (documents.empty()) return YamlValue{};
-  if (documents.size() > 1) {
-    throw InputError(file, lineOf(documents[1].Mark()), "", "expected one YAML document, got " +
-                                                              std::to_string(documents.size()));
-  }
   try {
-    return convert(documents[0], file, "");
+    return Converter(file).convert(document, "");
   } catch (const YAML::Exception& e) {
     throw InputError(file, lineOf(e.mark), "", "invalid YAML: " + e.msg);
   }
@@ -390,6 +498,7 @@ std::string suggestKey(const std::string& unknown, const std::vector<std::string
   std::string best;
   for (const auto& candidate : candidates) {
     const std::string c = lower(candidate);
+    if (startsWith(u, c + ".")) continue;  // `controller.xy`: not a misspelling of the section `controller`
     const std::string c_leaf = lastComponent(c);
     const std::string c_parent = parentOf(c);
     std::size_t score = std::numeric_limits<std::size_t>::max();

@@ -8,4 +8,5 @@ apt-get install -y --no-install-recommends \
   libvisp-dev libopencv-dev libeigen3-dev libyaml-cpp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev \
+  clang libclang-rt-14-dev \
   gnuplot-nox python3

@@ -19,6 +19,7 @@
 
 #include "episervo/io/run_command.h"
 #include "episervo/io/run_writer.h"
+#include "episervo/io/scene_yaml.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
 
@@ -99,5 +100,24 @@ BENCHMARK(BM_RunCommand_Fig2a)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RunCommand_Fig2a)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// Estimated epipoles: 30 Hz camera, 100 Hz control, FM_8POINT, the default scene (66 landmarks
+// seen from the target, ~55-60 correspondences along the path), no noise, full logging off.
+void BM_Run_Fig2a_Estimated(benchmark::State& state) {
+  es::Scenario sc = fig2a();
+  sc.epipoles.source = es::EpipolesConfig::Source::Estimated;
+  sc.camera.rate_hz = 30.0;
+  sc.scene = std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml";
+  const episervo::vision::Scene scene = eio::loadScene(sc.scene);
+  long steps = 0;
+  for (auto _ : state) {
+    es::Simulation sim(sc, &scene);
+    const es::RunSummary s = sim.run();
+    benchmark::DoNotOptimize(s.final_pose.x);
+    steps = s.steps;
+  }
+  setCounters(state, sc, steps);
+}
+BENCHMARK(BM_Run_Fig2a_Estimated)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 BENCHMARK_MAIN();

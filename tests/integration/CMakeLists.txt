@@ -5,3 +5,32 @@ episervo_add_gtest(episervo_cli_tests
   SOURCES test_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(episervo_cli_tests episervo)
+# episervo sweep / merge (issue 6): shards, jobs, resume, bad sweep files, the 200-pose sweep.
+episervo_add_gtest(episervo_sweep_tests
+  SOURCES test_sweep.cpp
+  LIBS episervo_io nlohmann_json::nlohmann_json)
+add_dependencies(episervo_sweep_tests episervo)
+episervo_add_gtest(episervo_plot_tests
+  SOURCES test_plots.cpp
+  LIBS episervo_io)
+add_dependencies(episervo_plot_tests episervo)
+# Bad input at the command line (tests/data/bad/, tests/data/bad_set.txt), and the fuzz
+# regressions and seed corpora of tests/fuzz/ replayed through the same checks as the fuzzers.
+episervo_add_gtest(episervo_bad_inputs_tests
+  SOURCES test_bad_inputs.cpp
+          ${PROJECT_SOURCE_DIR}/tests/fuzz/test_fuzz_regressions.cpp
+          ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_harness.cpp
+  LIBS episervo_io)
+add_dependencies(episervo_bad_inputs_tests episervo)
+# Atomic output directories: a run killed mid-way, a second run, a refused run.
+episervo_add_gtest(episervo_atomic_output_tests
+  SOURCES test_atomic_output.cpp)
+add_dependencies(episervo_atomic_output_tests episervo)
+episervo_add_gtest(episervo_estimated_loop_tests
+  SOURCES test_estimated_loop.cpp
+  LIBS episervo_io episervo_core)
+# episervo reproduce --quick: every run of Section VI, the figures and report.md.
+episervo_add_gtest(episervo_reproduce_tests
+  SOURCES test_reproduce.cpp
+  LIBS episervo_io nlohmann_json::nlohmann_json)
+add_dependencies(episervo_reproduce_tests episervo)

@@ -1,0 +1,3 @@
+# estimated epipoles need image points, hence a scene
+epipoles:
+  source: estimated

@@ -1,0 +1,3 @@
+# larger than an int
+camera:
+  image_size_px: [640, 4294967296]

@@ -1,0 +1,3 @@
+# NaN inside the pose
+robot:
+  initial_pose: [.NaN, -8, 0]

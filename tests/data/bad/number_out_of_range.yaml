@@ -1,0 +1,3 @@
+# too large for a double
+controller:
+  d_m: 1e999

@@ -1,0 +1,3 @@
+# a zero inlier threshold
+epipoles:
+  ransac_threshold_px: 0

@@ -1,0 +1,2 @@
+# a floor of no size
+ground: {enabled: true, half_extent_m: 0}

@@ -1,0 +1,2 @@
+# landmarks is a list
+landmarks: 3

@@ -1,0 +1,2 @@
+# a scene is a map
+- [1, 0, 5]

@@ -1,0 +1,3 @@
+# a quad is a map
+quads:
+  - 3

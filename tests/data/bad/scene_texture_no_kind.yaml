@@ -1,0 +1,3 @@
+# a texture needs an image or a pattern
+ground:
+  texture: {cell_m: 1}

@@ -1,0 +1,3 @@
+# a truncated name
+camera:
+  focal: 6

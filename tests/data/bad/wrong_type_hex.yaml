@@ -1,0 +1,3 @@
+# hexadecimal is not a number here
+controller:
+  kc: 0x10

@@ -1,0 +1,3 @@
+# a key with no value
+controller:
+  kc:

@@ -1,0 +1,3 @@
+# T must be positive
+controller:
+  T_s: 0

@@ -1,0 +1,3 @@
+# `estimate` is not a source
+epipoles:
+  source: estimate

@@ -1,0 +1,3 @@
+# not an estimator
+epipoles:
+  estimator: ransac

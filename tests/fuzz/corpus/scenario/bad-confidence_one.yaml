@@ -1,0 +1,3 @@
+# confidence in (0, 1)
+epipoles:
+  confidence: 1

@@ -1,0 +1,3 @@
+# the believed distance must be positive
+controller:
+  d_m: 0

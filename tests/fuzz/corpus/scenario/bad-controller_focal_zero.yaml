@@ -1,0 +1,3 @@
+# the controller believes a zero focal length
+controller:
+  focal_mm: 0

@@ -1,0 +1,3 @@
+# the control period must be positive
+sim:
+  dt_s: -0.01

@@ -1,0 +1,3 @@
+# a run of no time
+sim:
+  duration_s: 0

@@ -1,0 +1,3 @@
+# focal length must be positive
+camera:
+  focal_mm: -6

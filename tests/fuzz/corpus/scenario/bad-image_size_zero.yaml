@@ -1,0 +1,3 @@
+# a zero image height
+camera:
+  image_size_px: [640, 0]

@@ -1,0 +1,3 @@
+# infinity is refused
+robot:
+  max_v_mps: .inf

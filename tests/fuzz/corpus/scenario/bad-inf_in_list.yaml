@@ -1,0 +1,6 @@
+# infinity inside a list
+robot:
+  initial_pose:
+    - 1
+    - -.inf
+    - 0

@@ -1,0 +1,2 @@
+# minus infinity
+controller: {kc: -.Inf}

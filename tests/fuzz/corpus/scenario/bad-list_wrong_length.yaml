@@ -1,0 +1,3 @@
+# the pose has three components
+robot:
+  initial_pose: [1, -8]

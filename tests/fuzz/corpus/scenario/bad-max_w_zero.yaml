@@ -1,0 +1,3 @@
+# actuator limit zero
+robot:
+  max_w_radps: 0

@@ -1,0 +1,3 @@
+# at least 8 points
+epipoles:
+  min_points: 5

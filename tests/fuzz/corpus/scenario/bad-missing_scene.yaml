@@ -1,0 +1,2 @@
+# the scene file does not exist
+scene: scene.yaml

@@ -1,0 +1,4 @@
+# NaN is refused
+controller:
+  kc: 0.4
+  kt: .nan

@@ -1,0 +1,2 @@
+# M is positive
+controller: {M: -0.5}

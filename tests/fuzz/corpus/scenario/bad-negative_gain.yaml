@@ -1,0 +1,4 @@
+# gains are positive
+controller:
+  kc: 0.4
+  kc_sm: -10

@@ -1,0 +1,3 @@
+# noise is a standard deviation
+camera:
+  noise_px: -1

@@ -1,0 +1,3 @@
+# the document must be a map
+- robot
+- camera

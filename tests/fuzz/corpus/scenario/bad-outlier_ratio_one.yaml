@@ -1,0 +1,3 @@
+# all points outliers
+camera:
+  outlier_ratio: 1

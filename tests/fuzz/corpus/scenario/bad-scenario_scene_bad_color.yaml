@@ -1,0 +1,2 @@
+# a scenario whose scene has a colour out of range
+scene: scene.yaml

@@ -1,0 +1,2 @@
+# the scene is a directory, not a file
+scene: scene.yaml

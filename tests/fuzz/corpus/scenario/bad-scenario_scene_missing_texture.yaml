@@ -1,0 +1,2 @@
+# a scenario whose scene names a missing texture
+scene: scene.yaml

@@ -1,0 +1,2 @@
+# a scenario whose scene is not valid YAML
+scene: scene.yaml

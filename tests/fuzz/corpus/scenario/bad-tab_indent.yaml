@@ -1,0 +1,3 @@
+# a TAB in the indentation
+controller:
+	kc: 0.4

@@ -1,0 +1,3 @@
+# a misspelled section
+controler:
+  kc: 0.4

@@ -1,0 +1,4 @@
+# nothing like this exists
+sim:
+  dt_s: 0.01
+frobnicate: 3

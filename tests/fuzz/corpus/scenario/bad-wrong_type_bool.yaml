@@ -1,0 +1,3 @@
+# only true or false
+output:
+  video: yes

@@ -1,0 +1,3 @@
+# a boolean where a number is expected
+camera:
+  noise_px: true

@@ -1,0 +1,3 @@
+# a float where an integer is expected
+epipoles:
+  min_points: 8.5

@@ -1,0 +1,3 @@
+# a string inside the pose
+robot:
+  initial_pose: [-3, minus eight, -30]

@@ -1,0 +1,3 @@
+# a list as a map key
+? [a, b]
+: 1

@@ -1,0 +1,3 @@
+# the seed is a non-negative integer
+sim:
+  seed: -1

@@ -1,0 +1,3 @@
+# a quoted number is a string
+camera:
+  noise_px: "1"

@@ -1,0 +1,2 @@
+# a section must be a map
+robot: 3

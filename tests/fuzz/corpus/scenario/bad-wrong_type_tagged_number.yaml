@@ -1,0 +1,2 @@
+# an explicitly tagged scalar is a string
+controller: {kc: !!float 1}

@@ -1,0 +1,27 @@
+# Fig. 2 of Becerra & Sagues: non-singular start (-3, -8, -30 deg); sign(e_cx) != sign(e_tx),
+# so the robot drives directly toward the target. Analytic epipoles (eq. 5), no noise.
+name: fig2_a
+robot:
+  initial_pose: [-3, -8, -30]   # [x_m, z_m, phi_deg]
+  max_v_mps: 1.2
+  max_w_radps: 2.0
+camera:
+  focal_mm: 6.0
+  pixel_mm: 0.01
+  image_size_px: [640, 480]
+epipoles:
+  source: analytic
+controller:
+  focal_mm: 6.0
+  d_m: 12.0
+  T_s: 100.0
+  Th_rad: 0.03
+  kc: 0.4
+  kt: 0.6
+  kc_sm: 10.0
+  kt_sm: 2.0
+  M: 0.5
+  N: 0.4
+sim:
+  dt_s: 0.01
+  duration_s: 120.0

@@ -1,0 +1,26 @@
+# Fig. 2 and Fig. 3: start (7, -18, 9 deg) with sign(e_cx) = sign(e_tx): crosses the singularity.
+name: fig2_c
+robot:
+  initial_pose: [7, -18, 9]   # [x_m, z_m, phi_deg]
+  max_v_mps: 1.2
+  max_w_radps: 2.0
+camera:
+  focal_mm: 6.0
+  pixel_mm: 0.01
+  image_size_px: [640, 480]
+epipoles:
+  source: analytic
+controller:
+  focal_mm: 6.0
+  d_m: 12.0
+  T_s: 100.0
+  Th_rad: 0.03
+  kc: 0.4
+  kt: 0.6
+  kc_sm: 10.0
+  kt_sm: 2.0
+  M: 0.5
+  N: 0.4
+sim:
+  dt_s: 0.01
+  duration_s: 120.0

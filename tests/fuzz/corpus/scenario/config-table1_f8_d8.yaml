@@ -1,0 +1,26 @@
+# Table I / Fig. 5: true focal length 8 mm, controller believes 6 mm; d = 8.54 m, controller believes 12 m.
+name: table1_f8_d8
+robot:
+  initial_pose: [-3, -8, -30]   # [x_m, z_m, phi_deg]
+  max_v_mps: 1.2
+  max_w_radps: 2.0
+camera:
+  focal_mm: 8.0   # true focal length
+  pixel_mm: 0.01
+  image_size_px: [640, 480]
+epipoles:
+  source: analytic
+controller:
+  focal_mm: 6.0   # what the controller believes
+  d_m: 12.0
+  T_s: 100.0
+  Th_rad: 0.03
+  kc: 0.4
+  kt: 0.6
+  kc_sm: 10.0
+  kt_sm: 2.0
+  M: 0.5
+  N: 0.4
+sim:
+  dt_s: 0.01
+  duration_s: 120.0

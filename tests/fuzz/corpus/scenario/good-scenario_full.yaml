@@ -1,0 +1,49 @@
+# Every scenario key, each set to a value that differs from its default.
+name: full fixture
+scene: scene.yaml
+robot:
+  initial_pose: [7, -18, 9]
+  max_v_mps: 0.9
+  max_w_radps: 1.5
+camera:
+  focal_mm: 5.5
+  pixel_mm: 0.012
+  image_size_px: [800, 600]
+  noise_px: 1
+  outlier_ratio: 0.1
+  rate_hz: 25
+epipoles:
+  source: estimated
+  estimator: usac_magsac
+  ransac_threshold_px: 1.5
+  confidence: 0.99
+  min_points: 12
+  degenerate_frames_to_stop: 5
+  min_parallax_ratio: 3
+  min_parallax_px: 0.25
+  rotation_tolerance: 0.07
+controller:
+  focal_mm: 6.3
+  d_m: 10
+  T_s: 80
+  Th_rad: 0.05
+  kc: 0.5
+  kt: 0.7
+  kc_sm: 12
+  kt_sm: 3
+  M: 0.6
+  N: 0.3
+  singular_ecx_px: 90
+  boundary_layer_px: 1.5
+sim:
+  dt_s: 0.02
+  duration_s: 90
+  seed: 18446744073709551615
+  converged_x_m: 0.02
+  converged_phi_deg: 0.75
+  passed_target_m: 0.02
+output:
+  images: every_n
+  images_every_n: 5
+  video: false
+  plots: true

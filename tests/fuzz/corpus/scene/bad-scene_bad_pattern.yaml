@@ -1,0 +1,3 @@
+# checkers is not a pattern
+ground:
+  texture: {pattern: checkers}

@@ -1,0 +1,3 @@
+# a landmark has three coordinates
+landmarks:
+  - [1, 0]

@@ -1,0 +1,4 @@
+# a bad indentation
+landmarks:
+  - [1, 0, 5]
+ quads: []

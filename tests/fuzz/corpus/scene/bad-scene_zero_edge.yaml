@@ -1,0 +1,3 @@
+# a zero edge
+quads:
+  - {corner_m: [0, 0, 10], u_edge_m: [0, 0, 0], v_edge_m: [0, 1, 0]}

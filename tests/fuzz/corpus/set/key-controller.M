@@ -1,0 +1,1 @@
+controller.M=0.5

@@ -1,0 +1,1 @@
+controller.kt=0.6
