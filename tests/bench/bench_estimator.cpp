@@ -99,4 +99,26 @@ BENCHMARK_CAPTURE(BM_Estimate, UsacMagsac, ev::EstimatorMethod::UsacMagsac)->Arg
 BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Estimate, Essential, ev::EstimatorMethod::Essential)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
 
+// Projection of a scene of n landmarks into the current camera (ViSP vpPoint per landmark,
+// visibility tests) and matching with the target points: the image side of one camera frame.
+void BM_ProjectAndMatch(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
+  episervo::sim::Random rng(7, n);
+  ev::Scene scene;
+  for (std::size_t i = 0; i < n; ++i)
+    scene.landmarks.push_back({{rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 0.5), rng.uniform(2.0, 14.0)}, {1, 0, 0}});
+  ev::ImagePoints target, current;
+  ev::projectLandmarks(scene, eg::Pose2{}, camera, target);
+  ev::Correspondences matches;
+  const eg::Pose2 pose{-3.0, -8.0, -20.0 * kDeg};
+  for (auto _ : state) {
+    ev::projectLandmarks(scene, pose, camera, current);
+    ev::matchCorrespondences(current, target, matches);
+    benchmark::ClobberMemory();
+  }
+  state.counters["matched"] = static_cast<double>(matches.size());
+}
+BENCHMARK(BM_ProjectAndMatch)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();
