@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "episervo/io/yaml_strict.h"
+#include "episervo/sim/faults.h"
 
 namespace fs = std::filesystem;
 
@@ -76,7 +77,8 @@ const std::vector<std::string>& logColumns() {
       "step", "t_s", "x_m", "z_m", "phi_rad", "ecx_px", "etx_px", "ecx_ref_px", "etx_ref_px",
       "v_mps", "w_radps", "law", "valid", "ecx_true_px", "etx_true_px", "ecx_ref_dot_pxps",
       "etx_ref_dot_pxps", "sc_px", "st_px", "psi_rad", "phi_minus_psi_rad", "v_cmd_mps", "w_cmd_radps",
-      "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal"};
+      "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
+      "faults", "fault"};
   return columns;
 }
 
@@ -153,6 +155,8 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, r.estimate.parallax_ratio);
   p = put(p, end, static_cast<long>(r.estimate.flags));
   p = put(p, r.estimate.refusal ? r.estimate.refusal : "");
+  p = put(p, end, static_cast<long>(r.faults));
+  p = put(p, sim::faultName(r.faults));
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }
@@ -187,6 +191,10 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["simulated_time_s"] = s.simulated_time_s;
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
+  nlohmann::ordered_json faults;
+  for (int i = 0; i < sim::kFaultKinds; ++i) faults[sim::faultKindName(i)] = s.faults.by_kind[i];
+  faults["frozen_image_refused"] = s.faults.frozen_image_refused;
+  j["faults"] = faults;
   return j.dump(2) + "\n";
 }
 

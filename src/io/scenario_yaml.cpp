@@ -230,6 +230,18 @@ std::vector<KeyDef> keyTable() {
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
     key("output.video", [](auto& s) -> auto& { return s.output.video; }, "-", "with images on: also write video.mp4"),
     key("output.plots", [](auto& s) -> auto& { return s.output.plots; }, "-", "write per-run plots (gnuplot)"),
+
+    key("faults.drop_probability", [](auto& s) -> auto& { return s.faults.drop_probability; }, "1", "probability that a camera frame is lost (the last measurement is kept), in [0, 1)"),
+    key("faults.freeze_start_s", [](auto& s) -> auto& { return s.faults.freeze_start_s; }, "s", "the camera delivers the same image from this time, >= 0"),
+    key("faults.freeze_duration_s", [](auto& s) -> auto& { return s.faults.freeze_duration_s; }, "s", "... for this long (0: never), >= 0"),
+    key("faults.feature_loss_start_s", [](auto& s) -> auto& { return s.faults.feature_loss_start_s; }, "s", "most features vanish from this time (estimated source), >= 0"),
+    key("faults.feature_loss_duration_s", [](auto& s) -> auto& { return s.faults.feature_loss_duration_s; }, "s", "... for this long (0: never), >= 0"),
+    key("faults.feature_loss_fraction", [](auto& s) -> auto& { return s.faults.feature_loss_fraction; }, "1", "fraction of the correspondences that vanish during the loss, in [0, 1]"),
+    key("faults.outlier_burst_start_s", [](auto& s) -> auto& { return s.faults.outlier_burst_start_s; }, "s", "a burst of outliers from this time (estimated source), >= 0"),
+    key("faults.outlier_burst_duration_s", [](auto& s) -> auto& { return s.faults.outlier_burst_duration_s; }, "s", "... for this long (0: never), >= 0"),
+    key("faults.outlier_burst_ratio", [](auto& s) -> auto& { return s.faults.outlier_burst_ratio; }, "1", "fraction of the correspondences replaced by random points during the burst, in [0, 1)"),
+    key("faults.nan_at_s", [](auto& s) -> auto& { return s.faults.nan_at_s; }, "s", "the first frame at or after this time has e_cx = NaN; negative: never"),
+    key("faults.period_jitter_s", [](auto& s) -> auto& { return s.faults.period_jitter_s; }, "s", "uniform jitter [-J, J) of each frame's due time; in [0, 0.5 / camera.rate_hz)"),
   };
   // clang-format on
 }

@@ -59,10 +59,19 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
   matches_.is_outlier.reserve(n);
 }
 
-void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& rec) {
-  vision::projectLandmarks(scene_, pose, true_camera_, current_);
-  vision::matchCorrespondences(current_, target_, matches_);
-  vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
+void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& rec,
+                            FaultInjector* faults) {
+  if (!(faults && faults->current().frozen)) {  // frozen: the camera delivers the previous image again
+    vision::projectLandmarks(scene_, pose, true_camera_, current_);
+    vision::matchCorrespondences(current_, target_, matches_);
+    vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
+    if (faults) faults->corruptImage(true_camera_, matches_);
+  }
+  if (frozen_monitor_.update(matches_, pose)) {
+    markFrozenImage(rec, matches_.size());
+    m.valid = false;
+    return;
+  }
   const vision::EstimatorStats st = estimator_.estimate(matches_, believed_camera_, estimate_);
 
   rec.frame = true;

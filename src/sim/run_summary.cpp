@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "episervo/sim/epipole_sensor.h"
+
 namespace episervo {
 namespace sim {
 
@@ -27,6 +29,7 @@ void RunStatistics::add(const StepRecord& r) {
   if (has_prev_ && r.law != prev_law_) ++s_.law_switches;
   prev_law_ = r.law;
   has_prev_ = true;
+  s_.faults.add(r.faults, r.estimate.frame && (r.estimate.flags & kFlagFrozenImage));
   if (r.t <= T_ && r.measurement_valid) {
     sum_c_ += r.sc * r.sc;
     sum_t_ += r.st * r.st;

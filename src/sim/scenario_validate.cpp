@@ -37,6 +37,38 @@ void requireNonNegative(const char* key, double value) {
   if (!(value >= 0.0)) throw ConfigError(key, "expected a number >= 0, got " + show(value));
 }
 
+void requireFraction(const char* key, double value, bool one_allowed) {
+  requireFinite(key, value);
+  if (!(value >= 0.0 && (one_allowed ? value <= 1.0 : value < 1.0)))
+    throw ConfigError(key, std::string("expected a number in [0, 1") + (one_allowed ? "]" : ")") + ", got " + show(value));
+}
+
+void validateFaults(const Scenario& sc) {
+  const FaultsConfig& f = sc.faults;
+  requireFraction("faults.drop_probability", f.drop_probability, false);
+  requireNonNegative("faults.freeze_start_s", f.freeze_start_s);
+  requireNonNegative("faults.freeze_duration_s", f.freeze_duration_s);
+  requireNonNegative("faults.feature_loss_start_s", f.feature_loss_start_s);
+  requireNonNegative("faults.feature_loss_duration_s", f.feature_loss_duration_s);
+  requireFraction("faults.feature_loss_fraction", f.feature_loss_fraction, true);
+  requireNonNegative("faults.outlier_burst_start_s", f.outlier_burst_start_s);
+  requireNonNegative("faults.outlier_burst_duration_s", f.outlier_burst_duration_s);
+  requireFraction("faults.outlier_burst_ratio", f.outlier_burst_ratio, false);
+  requireFinite("faults.nan_at_s", f.nan_at_s);
+  requireNonNegative("faults.period_jitter_s", f.period_jitter_s);
+  // Below half a period, frame j + 1 is always due after frame j: frames stay in order.
+  if (!(f.period_jitter_s < 0.5 / sc.camera.rate_hz))
+    throw ConfigError("faults.period_jitter_s", "expected less than half the camera period, 0.5 / camera.rate_hz = " +
+                                                    show(0.5 / sc.camera.rate_hz) + " s, got " + show(f.period_jitter_s));
+  // Feature loss and outlier bursts act on image points.
+  if (sc.epipoles.source == EpipolesConfig::Source::Analytic) {
+    if (f.feature_loss_duration_s > 0.0)
+      throw ConfigError("faults.feature_loss_duration_s", "feature loss needs `epipoles.source: estimated` (analytic epipoles have no image points)");
+    if (f.outlier_burst_duration_s > 0.0)
+      throw ConfigError("faults.outlier_burst_duration_s", "an outlier burst needs `epipoles.source: estimated` (analytic epipoles have no image points)");
+  }
+}
+
 }  // namespace
 
 void Scenario::validate() const {
@@ -133,6 +165,8 @@ void Scenario::validate() const {
     throw ConfigError("output.images_every_n",
                       "expected an integer >= 1, got " + std::to_string(output.images_every_n));
   }
+
+  validateFaults(*this);
 }
 
 }  // namespace sim

@@ -1,6 +1,7 @@
 #include "episervo/sim/simulation.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "episervo/sim/epipole_sensor.h"
@@ -34,6 +35,7 @@ Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : s
   limits_.max_w = scenario_.robot.max_w_radps;
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
+  faults_ = std::make_unique<FaultInjector>(scenario_.faults, scenario_.sim.seed, 1.0 / scenario_.camera.rate_hz);
   if (estimated()) {
     if (!scene) throw ConfigError("scene", "epipoles.source: estimated needs a scene file");
     scene_ = *scene;
@@ -48,24 +50,48 @@ Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : s
 
 Simulation::~Simulation() = default;
 
+void Simulation::measureAnalytic() {
+  measurement_.e = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
+  measurement_.branch = geometry::analyticBranch(pose_);
+  measurement_.valid = std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
+}
+
 bool Simulation::measure(long k) {
-  if (!estimated()) {
-    measurement_.e = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
-    measurement_.branch = geometry::analyticBranch(pose_);
-    measurement_.valid = std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
+  frame_faults_ = 0;
+  if (!framed()) {
+    measureAnalytic();
     return true;
   }
-  // Frame j is due at t_j = j / rate; it is taken at the first control period k dt >= t_j.
+  // Frame j is due at t_j = j / rate (+ jitter); it is taken at the first control period k dt >= t_j.
   const double t = static_cast<double>(k) * scenario_.sim.dt_s;
-  const double period = 1.0 / scenario_.camera.rate_hz;
-  if (t + 1e-9 < static_cast<double>(next_frame_) * period) {
+  if (t + 1e-9 < faults_->dueTime(next_frame_)) {
     estimate_.frame = false;
     return false;
   }
-  while (static_cast<double>(next_frame_) * period <= t + 1e-9) ++next_frame_;
-  sensor_->measure(pose_, measurement_, estimate_);
-  const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & kFlagRotationOnly);
-  degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
+  const FrameFaults& f = faults_->beginFrame(next_frame_, t);
+  while (faults_->dueTime(next_frame_) <= t + 1e-9) ++next_frame_;
+  frame_faults_ = f.bits();
+  if (f.dropped) {  // lost: the task keeps the last measurement, as between frames
+    estimate_.frame = false;
+    return false;
+  }
+  if (estimated()) {
+    sensor_->measure(pose_, measurement_, estimate_, faults_.get());
+    const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & kFlagRotationOnly);
+    // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
+    if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
+  } else {
+    if (!f.frozen) measureAnalytic();  // frozen: the previous measurement again
+    estimate_ = EstimateRecord{};
+    estimate_.frame = true;
+    const double e[2] = {measurement_.e.ecx, measurement_.e.etx};
+    if (frozen_monitor_.update(e, 2, pose_)) {
+      markFrozenImage(estimate_, 0);
+      measurement_.valid = false;
+    }
+  }
+  // One component NaN, the valid flag untouched: the task itself must refuse to act on it.
+  if (f.nan) measurement_.e.ecx = std::numeric_limits<double>::quiet_NaN();
   return true;
 }
 
@@ -84,7 +110,7 @@ bool Simulation::step(StepRecord& r) {
   r.t = t;
   r.pose = pose_;
   r.measured = measurement_.e;
-  r.measurement_valid = measurement_.valid;
+  r.measurement_valid = measurement_.valid && std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
   r.analytic = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
   r.reference = task_.getReference();
   r.sc = task_.getError()[0];
@@ -95,7 +121,8 @@ bool Simulation::step(StepRecord& r) {
   r.applied = limits_.apply(r.commanded);
   r.law = task_.getLaw();
   r.estimate = estimate_;
-  if (k_ == 0) r.estimate.frame = estimated();
+  if (k_ == 0) r.estimate.frame = framed();
+  r.faults = frame_faults_;
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;

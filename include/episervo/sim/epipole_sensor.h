@@ -17,6 +17,7 @@
 #include <string>
 
 #include "episervo/control/epipolar_smc_task.h"
+#include "episervo/sim/faults.h"
 #include "episervo/sim/random.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
@@ -41,7 +42,12 @@ public:
 
   /// Takes one frame at the robot's true pose: fills the measurement for the task and
   /// the estimator's statistics. A refused estimate gives measurement.valid = false.
-  void measure(const geometry::Pose2& pose, control::EpipoleMeasurement& measurement, EstimateRecord& record);
+  /// With \p faults (sim/faults.h), its current frame's image faults are applied: a frozen frame
+  /// re-uses the previous frame's correspondences; feature loss and outlier bursts corrupt them.
+  /// A frame whose points equal the previous frame's although the robot moved is refused, unestimated
+  /// (flag kFlagFrozenImage): with or without injected faults.
+  void measure(const geometry::Pose2& pose, control::EpipoleMeasurement& measurement, EstimateRecord& record,
+               FaultInjector* faults = nullptr);
 
   std::size_t targetPointCount() const { return target_.size(); }
   const vision::ImagePoints& targetPoints() const { return target_; }
@@ -66,6 +72,7 @@ private:
   geometry::Branch branch_;
   geometry::Branch candidate_;
   int candidate_frames_ = 0;
+  FrozenImageMonitor frozen_monitor_;  ///< an image identical to the previous one while the robot moved: refused
 };
 
 /// Bits of EstimateRecord::flags (the `flags` column of log.csv).
@@ -77,6 +84,7 @@ enum EstimateFlag : std::uint32_t {
   kFlagBranchAmbiguous = 1u << 4,
   kFlagLmedsFallback = 1u << 5,  ///< information only: FM_RANSAC ran LMedS (< 15 points)
   kFlagRotationOnly = 1u << 6,   ///< degenerate with a rotation-only homography: heading measured (no parallax left)
+  kFlagFrozenImage = 1u << 7,    ///< the image is the previous one although the robot moved: stale, refused (sim/faults.h)
 };
 
 }  // namespace sim

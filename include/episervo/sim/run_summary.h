@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "episervo/sim/faults.h"
 #include "episervo/sim/step_record.h"
 
 namespace episervo {
@@ -27,6 +28,7 @@ struct RunSummary {
   long steps = 0;                  ///< rows
   bool crossed_singularity = false;  ///< the measured e_cx took the sign opposite to e_cx(0) during t <= T/2
   double simulated_time_s = 0.0;   ///< duration covered [s]
+  FaultCounts faults;              ///< rows with each injected fault, frames refused as frozen (sim/faults.h)
 };
 
 /// Accumulates a RunSummary from StepRecords.

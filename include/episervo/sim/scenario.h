@@ -97,6 +97,32 @@ struct OutputConfig {
   bool plots = false;           ///< write per-run plots (gnuplot)
 };
 
+/// Fault injection (sim/faults.h). Every default is "no fault". Intervals are [start, start + duration)
+/// in the time of the control period that takes the frame; a zero duration is no fault.
+struct FaultsConfig {
+  double drop_probability = 0.0;         ///< probability that a camera frame is lost, [0, 1)
+  double freeze_start_s = 0.0;           ///< the camera delivers the same image from this time [s] ...
+  double freeze_duration_s = 0.0;        ///< ... for this long [s], >= 0
+  double feature_loss_start_s = 0.0;     ///< most features vanish from this time [s] ...
+  double feature_loss_duration_s = 0.0;  ///< ... for this long [s], >= 0
+  double feature_loss_fraction = 0.9;    ///< fraction of the correspondences that vanish, [0, 1]
+  double outlier_burst_start_s = 0.0;    ///< a burst of outliers from this time [s] ...
+  double outlier_burst_duration_s = 0.0; ///< ... for this long [s], >= 0
+  double outlier_burst_ratio = 0.2;      ///< fraction of the correspondences replaced by random points, [0, 1)
+  double nan_at_s = -1.0;                ///< the first frame at or after this time has e_cx = NaN [s]; < 0: none
+  double period_jitter_s = 0.0;          ///< each frame's due time gets uniform jitter in [-this, this) [s], < period / 2
+  /// Faults of whole frames (work with either epipole source).
+  bool frameFaults() const {
+    return drop_probability > 0.0 || freeze_duration_s > 0.0 || nan_at_s >= 0.0 || period_jitter_s > 0.0;
+  }
+  /// Faults of image points (need the estimated source).
+  bool imageFaults() const {
+    return (feature_loss_duration_s > 0.0 && feature_loss_fraction > 0.0) ||
+           (outlier_burst_duration_s > 0.0 && outlier_burst_ratio > 0.0);
+  }
+  bool any() const { return frameFaults() || imageFaults(); }
+};
+
 /// One run's configuration.
 struct Scenario {
   std::string name = "scenario";  ///< free text; defaults to the file's stem
@@ -107,6 +133,7 @@ struct Scenario {
   ControllerConfig controller;
   SimConfig sim;
   OutputConfig output;
+  FaultsConfig faults;
 
   /// Throws ConfigError naming the first offending key.
   void validate() const;

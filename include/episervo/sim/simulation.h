@@ -15,11 +15,16 @@
 ///    on: the task holds (zero command, law `hold`). `epipoles.degenerate_frames_to_stop`
 ///    consecutive degenerate frames (no parallax: the camera centre is back at the target's)
 ///    end the servo (law `stop`, latched): the robot halts instead of chattering on garbage.
+///
+/// Faults (`faults.*`, sim/faults.h) act on the frames; with the analytic source and a frame fault
+/// configured, the analytic measurement is taken in frames at the camera rate too. A dropped frame
+/// leaves the last measurement in place; a NaN measurement and a frozen image (stale) give `hold`.
 
 #include <functional>
 #include <memory>
 
 #include "episervo/control/epipolar_smc_task.h"
+#include "episervo/sim/faults.h"
 #include "episervo/sim/run_summary.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
@@ -63,8 +68,11 @@ public:
 
 private:
   bool estimated() const { return scenario_.epipoles.source == EpipolesConfig::Source::Estimated; }
+  /// Measurements in camera frames: the estimated source, or analytic with a frame fault.
+  bool framed() const { return estimated() || scenario_.faults.frameFaults(); }
   /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
   bool measure(long k);
+  void measureAnalytic();
 
   Scenario scenario_;
   control::EpipolarSmcTask task_;
@@ -78,6 +86,9 @@ private:
   EstimateRecord estimate_;
   long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate
   int degenerate_frames_ = 0;  ///< consecutive degenerate frames
+  std::unique_ptr<FaultInjector> faults_;
+  FrozenImageMonitor frozen_monitor_;  ///< analytic frames (the sensor has its own)
+  std::uint32_t frame_faults_ = 0;     ///< FaultBit bits of the frame at this step
 };
 
 }  // namespace sim

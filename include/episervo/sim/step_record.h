@@ -38,6 +38,7 @@ struct StepRecord {
   robot::Twist applied;          ///< after the actuator limits [m/s, rad/s]
   control::Law law = control::Law::Hold;
   EstimateRecord estimate;       ///< estimated source: the frame's statistics (held between frames)
+  std::uint32_t faults = 0;      ///< FaultBit bits (sim/faults.h) of the frame due at this step
 };
 
 }  // namespace sim
