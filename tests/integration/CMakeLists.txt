@@ -29,6 +29,10 @@ add_dependencies(episervo_atomic_output_tests episervo)
 episervo_add_gtest(episervo_estimated_loop_tests
   SOURCES test_estimated_loop.cpp
   LIBS episervo_io episervo_core)
+# Fault injection in the loop (faults.*): each fault kind, the Fig. 2 cases with faults.
+episervo_add_gtest(episervo_faults_loop_tests
+  SOURCES test_faults_loop.cpp
+  LIBS episervo_io episervo_core)
 # episervo reproduce --quick: every run of Section VI, the figures and report.md.
 episervo_add_gtest(episervo_reproduce_tests
   SOURCES test_reproduce.cpp

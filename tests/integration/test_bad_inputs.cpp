@@ -130,7 +130,7 @@ const FileCase kScenarioFiles[] = {
   {"unknown_key_prefix.yaml",           3, "camera.focal",            "unknown key; did you mean `camera.focal_mm`?"},
   {"unknown_key_wrong_section.yaml",    4, "camera.max_w_radps",      "unknown key; did you mean `robot.max_w_radps`?"},
   {"unknown_section.yaml",              2, "controler",               "unknown key; did you mean `controller`?"},
-  {"unknown_top_key.yaml",              4, "frobnicate",              "unknown key; expected one of: name, scene, robot, camera, epipoles, controller, sim, output"},
+  {"unknown_top_key.yaml",              4, "frobnicate",              "unknown key; expected one of: name, scene, robot, camera, epipoles, controller, sim, output, faults"},
   {"unknown_key_merge.yaml",            3, "controller.<<",           "unknown key; expected one of: focal_mm, d_m, T_s"},
   {"unknown_key_newline.yaml",          3, "controller.kc\\nkt",      "unknown key"},
   // wrong types
@@ -193,6 +193,11 @@ const FileCase kScenarioFiles[] = {
   {"images_every_n_zero.yaml",          4, "output.images_every_n",   "expected an integer >= 1, got 0"},
   {"min_points_low.yaml",               3, "epipoles.min_points",     "expected an integer >= 8"},
   {"outlier_ratio_one.yaml",            3, "camera.outlier_ratio",    "expected a number in [0, 1), got 1"},
+  {"faults_drop_probability_one.yaml",  3, "faults.drop_probability", "expected a number in [0, 1), got 1"},
+  {"faults_jitter_half_period.yaml",    3, "faults.period_jitter_s",  "expected less than half the camera period"},
+  {"faults_feature_loss_analytic.yaml", 4, "faults.feature_loss_duration_s", "feature loss needs `epipoles.source: estimated`"},
+  {"faults_freeze_negative.yaml",       3, "faults.freeze_start_s",   "expected a number >= 0, got -1"},
+  {"faults_outlier_burst_ratio_one.yaml", 5, "faults.outlier_burst_ratio", "expected a number in [0, 1), got 1"},
   {"confidence_one.yaml",               3, "epipoles.confidence",     "expected a number in (0, 1), got 1"},
   // image size and pixel size
   {"image_size_zero.yaml",              3, "camera.image_size_px",    "expected [width, height] both > 0, got [640, 0]"},

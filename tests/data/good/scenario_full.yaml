@@ -47,3 +47,15 @@ output:
   images_every_n: 5
   video: false
   plots: true
+faults:
+  drop_probability: 0.05
+  freeze_start_s: 10
+  freeze_duration_s: 0.5
+  feature_loss_start_s: 20
+  feature_loss_duration_s: 1
+  feature_loss_fraction: 0.8
+  outlier_burst_start_s: 30
+  outlier_burst_duration_s: 2
+  outlier_burst_ratio: 0.3
+  nan_at_s: 40
+  period_jitter_s: 0.005

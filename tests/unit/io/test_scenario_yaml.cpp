@@ -85,6 +85,17 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.output.images_every_n, b.output.images_every_n);
   EXPECT_EQ(a.output.video, b.output.video);
   EXPECT_EQ(a.output.plots, b.output.plots);
+  EXPECT_EQ(a.faults.drop_probability, b.faults.drop_probability);
+  EXPECT_EQ(a.faults.freeze_start_s, b.faults.freeze_start_s);
+  EXPECT_EQ(a.faults.freeze_duration_s, b.faults.freeze_duration_s);
+  EXPECT_EQ(a.faults.feature_loss_start_s, b.faults.feature_loss_start_s);
+  EXPECT_EQ(a.faults.feature_loss_duration_s, b.faults.feature_loss_duration_s);
+  EXPECT_EQ(a.faults.feature_loss_fraction, b.faults.feature_loss_fraction);
+  EXPECT_EQ(a.faults.outlier_burst_start_s, b.faults.outlier_burst_start_s);
+  EXPECT_EQ(a.faults.outlier_burst_duration_s, b.faults.outlier_burst_duration_s);
+  EXPECT_EQ(a.faults.outlier_burst_ratio, b.faults.outlier_burst_ratio);
+  EXPECT_EQ(a.faults.nan_at_s, b.faults.nan_at_s);
+  EXPECT_EQ(a.faults.period_jitter_s, b.faults.period_jitter_s);
   // Also catches fields added later to the key table but not to this list.
   EXPECT_EQ(io::resolvedScenarioYaml(a), io::resolvedScenarioYaml(b));
 }
@@ -247,6 +258,8 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.output.images_every_n, 5);
   EXPECT_FALSE(s.output.video);
   EXPECT_TRUE(s.output.plots);
+  EXPECT_EQ(s.faults.drop_probability, 0.05);
+  EXPECT_EQ(s.faults.period_jitter_s, 0.005);
 
   // Every key differs from its default in this fixture: resetting any one of them
   // to its documented default changes the resolved YAML.
@@ -329,7 +342,7 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
   // name, scene + robot 3 + camera 6 + epipoles 5 + controller 13 + sim 3 + output 4
-  EXPECT_EQ(docs.size(), 42u);
+  EXPECT_EQ(docs.size(), 53u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

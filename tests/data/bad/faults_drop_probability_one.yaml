@@ -1,0 +1,3 @@
+# a frame is lost with a probability: 1 would lose every frame
+faults:
+  drop_probability: 1
