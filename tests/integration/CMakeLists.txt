@@ -32,7 +32,7 @@ episervo_add_gtest(episervo_estimated_loop_tests
 # Fault injection in the loop (faults.*): each fault kind, the Fig. 2 cases with faults.
 episervo_add_gtest(episervo_faults_loop_tests
   SOURCES test_faults_loop.cpp
-  LIBS episervo_io episervo_core)
+  LIBS episervo_io episervo_core nlohmann_json::nlohmann_json)
 # episervo reproduce --quick: every run of Section VI, the figures and report.md.
 episervo_add_gtest(episervo_reproduce_tests
   SOURCES test_reproduce.cpp

@@ -9,9 +9,15 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "episervo/io/run_writer.h"
 #include "episervo/io/scenario_yaml.h"
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/epipole_sensor.h"
@@ -230,6 +236,45 @@ TEST(FaultsAnalytic, JitteredFramesAreTakenAtTheirJitteredTimes) {
   EXPECT_GT(off_schedule, static_cast<long>(taken.size()) / 2) << "most frames moved by the jitter";
   EXPECT_GT(taken.size(), 3000u);
   std::printf("jitter 16 ms: %zu frames taken of 3601\n", taken.size());
+}
+
+TEST(FaultsAnalytic, TheLogAndTheSummaryRecordEachEvent) {
+  // log.csv ends with the columns `faults` (bits) and `fault` (name); summary.json counts them.
+  const sim::Scenario sc = io::loadScenario(kSource + "/config/scenarios/fig2_a.yaml",
+                                            {"sim.duration_s=5", "faults.drop_probability=0.2", "faults.nan_at_s=2"});
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "faults_log.csv").string();
+  sim::Simulation s(sc);
+  io::LogWriter log(path);
+  const sim::RunSummary summary = s.run([&](const sim::StepRecord& r) { log.write(r); });
+  log.close();
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  const std::string tail = ",refusal,faults,fault";
+  ASSERT_GE(header.size(), tail.size());
+  EXPECT_EQ(header.substr(header.size() - tail.size()), tail);
+  long dropped = 0, nan = 0;
+  while (std::getline(in, line)) {
+    const auto last = line.rfind(',');
+    const auto before = line.rfind(',', last - 1);
+    const std::string bits = line.substr(before + 1, last - before - 1), name = line.substr(last + 1);
+    if (name == "dropped") {
+      ++dropped;
+      EXPECT_EQ(bits, "1");
+    } else if (name == "nan") {
+      ++nan;
+      EXPECT_EQ(bits, "16");
+    } else {
+      EXPECT_EQ(name, "");
+      EXPECT_EQ(bits, "0");
+    }
+  }
+  EXPECT_GT(dropped, 0);
+  EXPECT_EQ(nan, 1);
+  const nlohmann::json j = nlohmann::json::parse(io::summaryJson(summary, 1.0));
+  EXPECT_EQ(j["faults"]["dropped"].get<long>(), dropped);
+  EXPECT_EQ(j["faults"]["nan"].get<long>(), 1);
+  EXPECT_EQ(j["faults"]["frozen_image_refused"].get<long>(), 0);
 }
 
 // ---------------------------------------------------------------------------
