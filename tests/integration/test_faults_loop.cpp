@@ -314,14 +314,17 @@ TEST(FaultsEstimated, ANanEpipoleIsHeldUntilTheNextFrame) {
 }
 
 // The Fig. 2 poses on estimated epipoles (noise-free, scenes/default.yaml), with faults. The
-// bounds are those of the noise-free test of test_estimated_loop.cpp: |x| <= 2 cm, |phi| <= 1 deg.
+// bounds are the Core ones (sim.converged_x_m, sim.converged_phi_deg: |x| <= 1 cm, |phi| <= 0.5 deg),
+// tighter than the 2 cm, 1 deg of the noise-free test of test_estimated_loop.cpp: measured, the
+// faulted runs end within 5.8 mm and 0.37 deg (README "Limits and failure behaviour").
 class FaultsFig2 : public ::testing::TestWithParam<const char*> {};
 
 void expectConverged(const Trace& r, const std::string& what) {
   expectSafe(r, what);
   EXPECT_LE(r.summary.max_z_m, 0.01) << what << ": never past the target";
-  EXPECT_LE(std::fabs(r.summary.final_pose.x), 0.02) << what;
-  EXPECT_LE(std::fabs(r.summary.final_pose.phi), 1.0 * kDeg) << what;
+  EXPECT_LE(std::fabs(r.summary.final_pose.x), 0.01) << what;
+  EXPECT_LE(std::fabs(r.summary.final_pose.phi), 0.5 * kDeg) << what;
+  EXPECT_TRUE(r.summary.converged) << what;
   EXPECT_EQ(r.summary.faults.frozen_image_refused, 0) << what << ": no false frozen-image alarm";
   std::printf("%s: final x = %.4f m, z = %.3f m, phi = %.3f deg, hold rows %ld\n", what.c_str(),
               r.summary.final_pose.x, r.summary.final_pose.z, r.summary.final_pose.phi / kDeg, r.summary.hold_steps);
