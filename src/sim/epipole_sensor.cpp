@@ -29,6 +29,7 @@ vision::EstimatorOptions optionsOf(const EpipolesConfig& c) {
   o.min_points = c.min_points;
   o.min_parallax_ratio = c.min_parallax_ratio;
   o.min_parallax_px = c.min_parallax_px;
+  o.refit_threshold_px = c.refit_threshold_px;
   return o;
 }
 }  // namespace

@@ -92,6 +92,7 @@ void Scenario::validate() const {
     throw ConfigError("epipoles.min_parallax_ratio", "expected a number >= 1, got " + show(epipoles.min_parallax_ratio));
   requireNonNegative("epipoles.min_parallax_px", epipoles.min_parallax_px);
   requirePositive("epipoles.rotation_tolerance", epipoles.rotation_tolerance);
+  requireNonNegative("epipoles.refit_threshold_px", epipoles.refit_threshold_px);
   // Image noise and outliers act on image points: they need the estimated source.
   if (epipoles.source == EpipolesConfig::Source::Analytic) {
     if (camera.noise_px > 0.0)

@@ -163,6 +163,25 @@ double elevationFromImagePlane(const Eigen::Vector3d& e, const CameraModel& came
   return std::atan2(std::fabs(e(2)), std::hypot(xn, yn));
 }
 
+/// Keeps in \p keep only the points that triangulate in front of both cameras (and closer
+/// than max_depth baselines) for the relative pose of E = K^T F K chosen by cv::recoverPose.
+/// A correspondence replaced by a random point that happens to lie near its epipolar line is
+/// as likely to lie on the wrong side of the epipole; true points are in front of both cameras.
+/// False (keep untouched) if OpenCV fails.
+bool cheiralityMask(const Eigen::Matrix3d& F, const Eigen::Matrix3d& K, const std::vector<cv::Point2d>& current,
+                    const std::vector<cv::Point2d>& target, double max_depth, cv::Mat& keep) {
+  const Eigen::Matrix3d E = K.transpose() * F * K;
+  try {
+    cv::Mat R, t;
+    keep.create(static_cast<int>(current.size()), 1, CV_8U);
+    keep.setTo(cv::Scalar(1));
+    cv::recoverPose(cv::Mat(toCv(E)), current, target, cv::Mat(toCv(K)), R, t, max_depth, keep);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+  return keep.total() == current.size();
+}
+
 }  // namespace
 
 const char* toString(EstimatorMethod method) {
@@ -190,6 +209,7 @@ void EstimatorOptions::validate() const {
   if (!(min_cheirality_fraction >= 0.0 && min_cheirality_fraction <= 1.0))
     fail("min_cheirality_fraction", "must be in [0, 1]");
   if (!(cheirality_max_depth > 0.0)) fail("cheirality_max_depth", "must be > 0");
+  if (!(refit_threshold_px >= 0.0) || !std::isfinite(refit_threshold_px)) fail("refit_threshold_px", "must be >= 0");
 }
 
 const char* EstimatorStats::refusalReason() const {
@@ -208,7 +228,9 @@ struct EpipoleEstimator::Workspace {
   std::vector<std::size_t> index_in;
   std::vector<cv::Point2d> current_norm, target_norm;  // Essential refinement: K^-1 x
   std::vector<double> d2_f, d2_h;  // squared Sampson distances to F and to H
-  cv::Mat mask;
+  std::vector<cv::Point2d> current_refit, target_refit;  // refitOnAllPoints: the next inlier set
+  std::vector<std::size_t> index_refit;
+  cv::Mat mask, cheirality;
 };
 
 EpipoleEstimator::EpipoleEstimator(const EstimatorOptions& options)
@@ -352,6 +374,11 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
     return stats;
   }
   F /= F.norm();
+
+  // 3b. Robust methods: re-classify ALL points against the re-fitted F and fit again.
+  if (options_.refit_threshold_px > 0.0 && options_.method != EstimatorMethod::Fm8Point &&
+      options_.method != EstimatorMethod::Essential)
+    refitOnAllPoints(camera, min_points, F, stats, out);
   out.F = F;
 
   // 4. Epipoles: null vectors of F.
@@ -423,6 +450,56 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
     stats.wrong_shape = true;
   }
   return stats;
+}
+
+void EpipoleEstimator::refitOnAllPoints(const CameraModel& camera, std::size_t min_points, Eigen::Matrix3d& F,
+                                        EstimatorStats& stats, EpipoleEstimate& out) {
+  // OpenCV's mask comes from a threshold on ITS model. At a short baseline only the few
+  // near points (large disparity) locate the epipole; a model a little off leaves exactly them
+  // beyond the threshold, and the re-fit on the rest confirms the wrong model. A random point
+  // that happens to lie near its epipolar line is, conversely, as informative as the best true
+  // point. So: Sampson distance to the current F for every point, thresholds shrinking from
+  // 4 t to t (a wrong model first lets the informative points back in), the points that
+  // triangulate behind either camera removed, the 8-point fit again; the last pass is at t.
+  Workspace& ws = *workspace_;
+  const Eigen::Matrix3d Kd = camera.K();
+  constexpr double kScales[] = {4.0, 2.0, 1.0, 1.0, 1.0};
+  for (double scale : kScales) {
+    const double thr = scale * options_.refit_threshold_px;
+    sampsonSquared(F, ws.current, ws.target, ws.d2_f);
+    ws.current_refit.clear();
+    ws.target_refit.clear();
+    ws.index_refit.clear();
+    for (std::size_t k = 0; k < ws.current.size(); ++k) {
+      if (!(ws.d2_f[k] < thr * thr)) continue;
+      ws.current_refit.push_back(ws.current[k]);
+      ws.target_refit.push_back(ws.target[k]);
+      ws.index_refit.push_back(ws.index[k]);
+    }
+    if (ws.current_refit.size() < min_points) return;
+    if (!cheiralityMask(F, Kd, ws.current_refit, ws.target_refit, options_.cheirality_max_depth, ws.cheirality))
+      return;
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < ws.current_refit.size(); ++k) {
+      if (ws.cheirality.at<std::uint8_t>(static_cast<int>(k)) == 0) continue;
+      ws.current_refit[kept] = ws.current_refit[k];
+      ws.target_refit[kept] = ws.target_refit[k];
+      ws.index_refit[kept] = ws.index_refit[k];
+      ++kept;
+    }
+    ws.current_refit.resize(kept);
+    ws.target_refit.resize(kept);
+    ws.index_refit.resize(kept);
+    Eigen::Matrix3d refitted;
+    if (kept < min_points || !eightPoint(ws.current_refit, ws.target_refit, refitted)) return;
+    F = refitted / refitted.norm();
+    ws.current_in.swap(ws.current_refit);
+    ws.target_in.swap(ws.target_refit);
+    ws.index_in.swap(ws.index_refit);
+  }
+  stats.inliers = ws.current_in.size();
+  std::fill(out.inliers.begin(), out.inliers.end(), 0);
+  for (std::size_t i : ws.index_in) out.inliers[i] = 1;
 }
 
 EstimatorStats estimateEpipoles(const Correspondences& matches, const CameraModel& camera,

@@ -111,12 +111,13 @@ TEST(EstimatedNoise, PaperNoiseExperimentOver10Seeds) {
 }
 
 TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
-  // GC-RANSAC (USAC_ACCURATE), inlier threshold 2 px (~1.4 sigma of the epipolar distance of
-  // two noisy images). The issue asks the noise bounds; measured, the median |x| is 2-4 cm with
-  // outliers (the inliers lose ~10 % of the good points), so the median bound here is 5 cm.
+  // GC-RANSAC (USAC_ACCURATE), inlier threshold 2 px, then every point re-classified against the
+  // re-fitted F within 3 px Sampson distance (3 sigma), those behind a camera dropped
+  // (epipoles.refit_threshold_px). The issue's bounds. Measured: median |x| 1.65 cm, worst 3.45 cm,
+  // worst |phi| 0.64 deg (OpenCV's mask alone: 3.7 cm, 4.8 cm, 0.99 deg).
   expectNoiseBounds(runSeeds("fig6_noise", {"camera.outlier_ratio=0.2", "epipoles.estimator=usac_accurate",
-                                            "epipoles.ransac_threshold_px=2"}),
-                    "sigma = 1 px + 20 % outliers, USAC_ACCURATE", 0.05);
+                                            "epipoles.ransac_threshold_px=2", "epipoles.refit_threshold_px=3"}),
+                    "sigma = 1 px + 20 % outliers, USAC_ACCURATE + refit");
 }
 
 TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {

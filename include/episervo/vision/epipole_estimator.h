@@ -97,6 +97,13 @@ struct EstimatorOptions {
   /// Branch: triangulated points farther than this many baselines are ignored by the
   /// cheirality vote (cv::recoverPose's distanceThresh), > 0.
   double cheirality_max_depth = 1000.0;
+  /// Robust fundamental-matrix methods (FmRansac, UsacMagsac, UsacAccurate), after the re-fit:
+  /// > 0: re-classify ALL usable points by their Sampson distance [px] to the current F, with
+  /// thresholds 4, 2, 1, 1, 1 times this value, drop the points that triangulate behind either
+  /// camera, and fit F again (8-point) each time; the inliers, the degeneracy test and the
+  /// branch then use the final set. Take about 3 sigma of the pixel noise (a correspondence's
+  /// Sampson distance has the standard deviation of one pixel coordinate). 0: OpenCV's mask. >= 0.
+  double refit_threshold_px = 0.0;
 
   /// \throws std::invalid_argument naming the first offending field.
   void validate() const;
@@ -179,6 +186,8 @@ public:
   EstimatorStats estimate(const Correspondences& matches, const CameraModel& camera, EpipoleEstimate& out);
 
 private:
+  void refitOnAllPoints(const CameraModel& camera, std::size_t min_points, Eigen::Matrix3d& F, EstimatorStats& stats,
+                        EpipoleEstimate& out);
   struct Workspace;
   EstimatorOptions options_;
   std::unique_ptr<Workspace> workspace_;

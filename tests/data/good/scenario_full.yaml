@@ -22,6 +22,7 @@ epipoles:
   min_parallax_ratio: 3
   min_parallax_px: 0.25
   rotation_tolerance: 0.07
+  refit_threshold_px: 2.5
 controller:
   focal_mm: 6.3
   d_m: 10

@@ -75,6 +75,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.epipoles.min_parallax_ratio, b.epipoles.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.min_parallax_px, b.epipoles.min_parallax_px);
   EXPECT_EQ(a.epipoles.rotation_tolerance, b.epipoles.rotation_tolerance);
+  EXPECT_EQ(a.epipoles.refit_threshold_px, b.epipoles.refit_threshold_px);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
   EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
@@ -329,7 +330,7 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
   // name, scene + robot 3 + camera 6 + epipoles 5 + controller 13 + sim 3 + output 4
-  EXPECT_EQ(docs.size(), 42u);
+  EXPECT_EQ(docs.size(), 43u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

@@ -121,11 +121,16 @@ TEST(EpipoleEstimator, ConventionsOnExactData) {
 }
 
 // (b) Noise-free, far poses (z in [-20, -8] m): every method, with the default double-precision
-// re-fit, recovers eq. (5) to far better than 0.05 px (measured worst: ~4e-9 px).
+// re-fit, recovers eq. (5) to far better than 0.05 px (measured worst: ~4e-9 px). The same with
+// refit_threshold_px = 3 (robust F methods): every exact point is within any threshold of the
+// true F and in front of both cameras, so all are kept.
 TEST(EpipoleEstimator, NoiseFreeFarPosesMatchAnalyticEpipoles) {
   const ev::CameraModel camera = paperCamera();
+  for (double refit_px : {0.0, 3.0}) {
   for (EstimatorMethod method : kAllMethods) {
-    ev::EpipoleEstimator estimator(optionsFor(method));
+    ev::EstimatorOptions options = optionsFor(method);
+    options.refit_threshold_px = refit_px;
+    ev::EpipoleEstimator estimator(options);
     Random rng(5, 1);
     double worst = 0.0;
     for (int trial = 0; trial < 30; ++trial) {
@@ -136,11 +141,15 @@ TEST(EpipoleEstimator, NoiseFreeFarPosesMatchAnalyticEpipoles) {
       ev::EpipoleEstimate e;
       const ev::EstimatorStats s = estimator.estimate(m, camera, e);
       ASSERT_TRUE(s.accepted()) << ev::toString(method) << " trial " << trial << ": " << s.refusalReason();
+      if (refit_px > 0.0) {
+        EXPECT_EQ(s.inliers, m.size()) << ev::toString(method) << " with refit";
+      }
       const eg::Epipoles a = eg::analyticEpipoles(pose, kAlpha);
       worst = std::max({worst, std::fabs(e.epipoles.ecx - a.ecx), std::fabs(e.epipoles.etx - a.etx)});
     }
-    EXPECT_LT(worst, 0.05) << ev::toString(method);
-    RecordProperty(std::string("worst_px_") + ev::toString(method), fmt(worst));
+    EXPECT_LT(worst, 0.05) << ev::toString(method) << " refit " << refit_px;
+    RecordProperty(std::string("worst_px_") + ev::toString(method) + (refit_px > 0.0 ? "_refit" : ""), fmt(worst));
+  }
   }
 }
 
@@ -511,4 +520,110 @@ TEST(EpipoleEstimator, NeverNaN) {
       }
     }
   }
+}
+
+// ---------------------------------------------------------------------------
+// EstimatorOptions::refit_threshold_px: after a robust method, every point re-classified against
+// the re-fitted F, the points behind a camera dropped, F fitted again (exact data: see (b)).
+// At the servo's end (short baselines, sigma = 1 px on both images, 20 % outliers) the
+// estimate comes close to the one an oracle gets from the true inliers alone.
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+ev::EstimatorOptions robustWithRefit(double refit_px) {
+  ev::EstimatorOptions o = optionsFor(EstimatorMethod::UsacAccurate, 2.0);
+  o.min_parallax_ratio = 2.5;  // the scenario's default
+  o.refit_threshold_px = refit_px;
+  return o;
+}
+
+}  // namespace
+
+TEST(EpipoleRefit, NegativeThresholdIsRejected) {
+  ev::EstimatorOptions o;
+  o.refit_threshold_px = -1.0;
+  EXPECT_THROW(ev::EpipoleEstimator{o}, std::invalid_argument);
+  o.refit_threshold_px = NAN;
+  EXPECT_THROW(ev::EpipoleEstimator{o}, std::invalid_argument);
+}
+
+// Short baselines (0.8-3 m from the target): only the few near points (large disparity)
+// locate the epipole. OpenCV's mask (threshold 2 px on its own model) drops some of them and
+// keeps ~1 outlier per frame lying near its epipolar line; either can move the epipole far more
+// than the 20 % of points lost. Oracle: the 8-point fit on the true inliers. "plain": the
+// same USAC_ACCURATE (threshold 2 px, confidence 0.999) with OpenCV's mask. Measured (60 trials,
+// |e_cx error| median / 90th percentile): oracle 4.4 / 9.5 px, plain 5.0 / 23.8 px, refit
+// 4.4 / 11.0 px; outliers kept 0.82 -> 0.18 per frame. Bounds: median within 1.3x and 90th
+// percentile within 1.6x the oracle's, the 90th percentile below 0.7x plain's.
+TEST(EpipoleRefit, ShortBaselineWithOutliersComesCloseToTheOracle) {
+  const ev::CameraModel camera = paperCamera();
+  ev::EpipoleEstimator oracle([] {
+    ev::EstimatorOptions o;
+    o.min_parallax_ratio = 2.5;
+    return o;
+  }());
+  ev::EpipoleEstimator plain(robustWithRefit(0.0)), refit(robustWithRefit(3.0));
+  Random rng(4242, 0);
+  std::vector<double> err_oracle, err_plain, err_refit;
+  double kept_plain = 0.0, kept_refit = 0.0, dropped_refit = 0.0;
+  int refused = 0;
+  const int trials = 60;
+  for (int trial = 0; trial < trials; ++trial) {
+    const ev::Scene scene = randomScene(160, rng);
+    eg::Pose2 pose = randomPoseBehind(rng, -3.0, -0.8, 0.3, 8.0 * kDeg);
+    ev::Correspondences m;
+    makeCorrespondences(scene, pose, camera, m);
+    ev::addPixelNoise(m.target, 1.0, rng);
+    ev::corruptCurrentPoints(m, {1.0, 0.2}, camera, rng);
+    ev::Correspondences truth_only;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (m.is_outlier[i]) continue;
+      truth_only.ids.push_back(m.ids[i]);
+      truth_only.current.push_back(m.current[i]);
+      truth_only.target.push_back(m.target[i]);
+      truth_only.is_outlier.push_back(0);
+    }
+    const double ecx_true = eg::analyticEpipoles(pose, kAlpha).ecx;
+    ev::EpipoleEstimate eo, ep, er;
+    const ev::EstimatorStats so = oracle.estimate(truth_only, camera, eo);
+    const ev::EstimatorStats sp = plain.estimate(m, camera, ep);
+    const ev::EstimatorStats sr = refit.estimate(m, camera, er);
+    if (!so.accepted() || !sp.accepted() || !sr.accepted()) {
+      ++refused;
+      continue;
+    }
+    err_oracle.push_back(std::fabs(eo.epipoles.ecx - ecx_true));
+    err_plain.push_back(std::fabs(ep.epipoles.ecx - ecx_true));
+    err_refit.push_back(std::fabs(er.epipoles.ecx - ecx_true));
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      kept_plain += m.is_outlier[i] && ep.inliers[i];
+      kept_refit += m.is_outlier[i] && er.inliers[i];
+      dropped_refit += !m.is_outlier[i] && !er.inliers[i];
+    }
+  }
+  ASSERT_LE(refused, trials / 10);
+  const double n = static_cast<double>(err_refit.size());
+  RecordProperty("median_px_oracle", fmt(quantile(err_oracle, 0.5)));
+  RecordProperty("median_px_plain", fmt(quantile(err_plain, 0.5)));
+  RecordProperty("median_px_refit", fmt(quantile(err_refit, 0.5)));
+  RecordProperty("outliers_kept_plain", fmt(kept_plain / n));
+  RecordProperty("outliers_kept_refit", fmt(kept_refit / n));
+  std::printf("median |ecx err| oracle %.2f plain %.2f refit %.2f px; p90 %.2f %.2f %.2f px; outliers kept %.2f -> %.2f, "
+              "inliers dropped %.2f per frame\n",
+              quantile(err_oracle, 0.5), quantile(err_plain, 0.5), quantile(err_refit, 0.5), quantile(err_oracle, 0.9),
+              quantile(err_plain, 0.9), quantile(err_refit, 0.9), kept_plain / n, kept_refit / n, dropped_refit / n);
+  EXPECT_LE(quantile(err_refit, 0.5), 1.3 * quantile(err_oracle, 0.5));
+  EXPECT_LE(quantile(err_refit, 0.9), 1.6 * quantile(err_oracle, 0.9));
+  EXPECT_LT(quantile(err_refit, 0.9), 0.7 * quantile(err_plain, 0.9));
+  // Outliers within 3 px of their epipolar line and in front of both cameras: ~2 x 3 x 700 /
+  // (640 x 480) x 32 / 2 = 0.2 per frame; OpenCV's mask keeps ~4x that.
+  EXPECT_LE(kept_refit / n, 0.5);
+  EXPECT_LT(kept_refit, kept_plain);
+  // A 3-sigma threshold drops 0.3 % of the true points (~0.3 of ~95), plus a few behind a camera.
+  EXPECT_LE(dropped_refit / n, 3.0);
 }

@@ -1,0 +1,3 @@
+# a negative re-fit threshold
+epipoles:
+  refit_threshold_px: -1
