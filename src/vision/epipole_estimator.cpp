@@ -457,8 +457,8 @@ void EpipoleEstimator::refitOnAllPoints(const CameraModel& camera, std::size_t m
   // OpenCV's mask comes from a threshold on ITS model. At a short baseline only the few
   // near points (large disparity) locate the epipole; a model a little off leaves exactly them
   // beyond the threshold, and the re-fit on the rest confirms the wrong model. A random point
-  // that happens to lie near its epipolar line is, conversely, as informative as the best true
-  // point. So: Sampson distance to the current F for every point, thresholds shrinking from
+  // that happens to lie near its epipolar line, conversely, weighs as much as the best true
+  // point (its disparity is large). So: Sampson distance to the current F for every point, thresholds shrinking from
   // 4 t to t (a wrong model first lets the informative points back in), the points that
   // triangulate behind either camera removed, the 8-point fit again; the last pass is at t.
   Workspace& ws = *workspace_;
@@ -476,9 +476,9 @@ void EpipoleEstimator::refitOnAllPoints(const CameraModel& camera, std::size_t m
       ws.target_refit.push_back(ws.target[k]);
       ws.index_refit.push_back(ws.index[k]);
     }
-    if (ws.current_refit.size() < min_points) return;
+    if (ws.current_refit.size() < min_points) break;  // keep the last pass's F and set
     if (!cheiralityMask(F, Kd, ws.current_refit, ws.target_refit, options_.cheirality_max_depth, ws.cheirality))
-      return;
+      break;
     std::size_t kept = 0;
     for (std::size_t k = 0; k < ws.current_refit.size(); ++k) {
       if (ws.cheirality.at<std::uint8_t>(static_cast<int>(k)) == 0) continue;
@@ -491,7 +491,7 @@ void EpipoleEstimator::refitOnAllPoints(const CameraModel& camera, std::size_t m
     ws.target_refit.resize(kept);
     ws.index_refit.resize(kept);
     Eigen::Matrix3d refitted;
-    if (kept < min_points || !eightPoint(ws.current_refit, ws.target_refit, refitted)) return;
+    if (kept < min_points || !eightPoint(ws.current_refit, ws.target_refit, refitted)) break;
     F = refitted / refitted.norm();
     ws.current_in.swap(ws.current_refit);
     ws.target_in.swap(ws.target_refit);

@@ -613,8 +613,8 @@ TEST(EpipoleRefit, ShortBaselineWithOutliersComesCloseToTheOracle) {
   RecordProperty("median_px_refit", fmt(quantile(err_refit, 0.5)));
   RecordProperty("outliers_kept_plain", fmt(kept_plain / n));
   RecordProperty("outliers_kept_refit", fmt(kept_refit / n));
-  std::printf("median |ecx err| oracle %.2f plain %.2f refit %.2f px; p90 %.2f %.2f %.2f px; outliers kept %.2f -> %.2f, "
-              "inliers dropped %.2f per frame\n",
+  std::printf("median |ecx err| oracle %.2f plain %.2f refit %.2f px; p90 %.2f %.2f %.2f px; "
+              "outliers kept %.2f -> %.2f, inliers dropped %.2f per frame\n",
               quantile(err_oracle, 0.5), quantile(err_plain, 0.5), quantile(err_refit, 0.5), quantile(err_oracle, 0.9),
               quantile(err_plain, 0.9), quantile(err_refit, 0.9), kept_plain / n, kept_refit / n, dropped_refit / n);
   EXPECT_LE(quantile(err_refit, 0.5), 1.3 * quantile(err_oracle, 0.5));
