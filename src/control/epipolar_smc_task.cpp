@@ -29,6 +29,10 @@ void EpipolarSmcParams::validate() const {
   require(std::isfinite(singular_amplitude) && singular_amplitude >= 0.0, "singular_amplitude", ">= 0");
   require(std::isfinite(boundary_layer) && boundary_layer >= 0.0, "boundary_layer", ">= 0");
   require(std::isfinite(control_period) && control_period > 0.0, "control_period", "> 0");
+  require(std::isfinite(Mz) && Mz > 0.0, "Mz", "> 0");
+  require(std::isfinite(depth_boundary_layer) && depth_boundary_layer > 0.0, "depth_boundary_layer", "> 0");
+  require(std::isfinite(depth_min_bearing) && depth_min_bearing > 0.0 && depth_min_bearing < M_PI / 2.0,
+          "depth_min_bearing", "in (0, pi/2)");
 }
 
 const char* toString(Law law) {
@@ -38,6 +42,16 @@ const char* toString(Law law) {
     case Law::Terminal: return "terminal";
     case Law::Hold: return "hold";
     case Law::Stop: return "stop";
+    case Law::Depth: return "depth";
+  }
+  return "unknown";
+}
+
+const char* toString(Step step) {
+  switch (step) {
+    case Step::Epipoles: return "epipoles";
+    case Step::Depth: return "depth";
+    case Step::DepthUnobservable: return "depth_unobservable";
   }
   return "unknown";
 }
@@ -57,6 +71,47 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
   initialized_ = true;
   arrived_ = false;
   stopped_ = false;
+  ecx0_ = m0.e.ecx;
+  etx0_ = m0.e.etx;
+  depth_observable_ = depthObservable(etx0_, params_.alpha_x, params_.depth_min_bearing);
+  step_ = params_.depth_correction && !depth_observable_ ? Step::DepthUnobservable : Step::Epipoles;
+  depth_start_ = -1.0;
+  phi_hat_ = 0.0;
+  sz_ = 0.0;
+}
+
+double EpipolarSmcTask::depthBoundaryLayer() const {
+  const double bz = depthGainAtGoal(ecx0_, etx0_, params_.alpha_x, params_.d);
+  return bz * std::max(params_.depth_boundary_layer, 2.0 * params_.Mz * params_.control_period);
+}
+
+double EpipolarSmcTask::depthHeadingBoundaryLayer() const {
+  return std::max(terminalBoundaryLayer(), params_.alpha_x * std::tan(params_.Th));
+}
+
+double EpipolarSmcTask::thirdViewHeading(const ThirdViewMeasurement& m) const {
+  if (m.has_heading && std::isfinite(m.phi)) return std::clamp(m.phi, -1.4, 1.4);
+  return geometry::headingFromThreeViews(m.e, ecx0_, etx0_, params_.alpha_x);
+}
+
+const vpColVector& EpipolarSmcTask::depthStep(const ThirdViewMeasurement& m) {
+  const EpipolarSmcParams& p = params_;
+  ref_ = EpipoleReference{};
+  if (!m.valid || !std::isfinite(m.e.ei) || !std::isfinite(m.e.eip)) {
+    law_ = Law::Hold;
+    return u_;
+  }
+  law_ = Law::Depth;
+  phi_hat_ = thirdViewHeading(m);
+  sz_ = m.e.ei - ecx0_;
+  DepthLawInputs in;
+  in.sz = sz_;
+  in.sign_bz = -signum(etx0_);  // sign(b_z) = sign(x0) = -sign(e_tx(0)) for z0 < 0
+  in.heading_px = p.alpha_x * std::tan(phi_hat_);
+  const robot::Twist u = depthLaw(in, p.Mz, depthBoundaryLayer(), p.N, depthHeadingBoundaryLayer());
+  u_[0] = std::isfinite(u.v) ? u.v : 0.0;
+  u_[1] = std::isfinite(u.w) ? u.w : 0.0;
+  return u_;
 }
 
 double EpipolarSmcTask::terminalBoundaryLayer() const {
@@ -71,6 +126,23 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   if (stopped_) {
     law_ = Law::Stop;
     return u_;
+  }
+  // Step 2 starts (latched) in the terminal phase once the heading from the third view is within
+  // T_h of the target's: step 1 has zeroed the epipoles, and the terminal rotation has aligned phi.
+  const bool third_view = m.initial.valid && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
+  phi_hat_ = third_view ? thirdViewHeading(m.initial) : 0.0;
+  sz_ = third_view ? m.initial.e.ei - ecx0_ : 0.0;
+  if (step_ == Step::Epipoles && params_.depth_correction && third_view && (t > params_.T || arrived_) &&
+      std::fabs(phi_hat_) <= params_.Th) {
+    step_ = Step::Depth;
+    depth_start_ = t;
+  }
+  if (step_ == Step::Depth) {
+    if (m.valid && finite(m.e)) {
+      s_[0] = m.e.ecx;
+      s_[1] = m.e.etx;
+    }
+    return depthStep(m.initial);
   }
   if (!m.valid || !finite(m.e)) {
     law_ = Law::Hold;

@@ -40,6 +40,8 @@ struct Case {
   std::string group;  ///< comparison figure: fig2, fig2_estimated, fig4, fig5, fig6
   bool estimated_override = false;  ///< analytic scenario switched to estimated epipoles
   bool estimated = false;           ///< estimated epipoles (by the file or the override)
+  int depth = -1;                   ///< controller.depth_correction: -1 as in the file, 0 off, 1 on
+  std::string without;              ///< depth comparison: the case run without step 2 ("" if none)
 };
 
 struct CaseResult {
@@ -54,13 +56,19 @@ struct CaseResult {
 std::vector<Case> allCases() {
   std::vector<Case> c;
   // Slow (estimated) cases first: they start first when the runs go in parallel.
-  c.push_back({"fig6_noise", "fig6_noise", "fig6", false, true});
+  c.push_back({"fig6_noise", "fig6_noise", "fig6", false, true, -1, ""});
   for (const char* s : {"fig2_a", "fig2_b", "fig2_c"})
-    c.push_back({std::string(s) + "_estimated", s, "fig2_estimated", true, true});
-  for (const char* s : {"fig2_a", "fig2_b", "fig2_c"}) c.push_back({s, s, "fig2", false, false});
-  for (const char* s : {"fig4_a", "fig4_b"}) c.push_back({s, s, "fig4", false, false});
+    c.push_back({std::string(s) + "_estimated", s, "fig2_estimated", true, true, -1, ""});
+  for (const char* s : {"fig2_a", "fig2_b", "fig2_c"}) c.push_back({s, s, "fig2", false, false, -1, ""});
+  for (const char* s : {"fig4_a", "fig4_b"}) c.push_back({s, s, "fig4", false, false, -1, ""});
   for (const char* s : {"table1_f4_d8", "table1_f6_d8", "table1_f8_d8", "table1_f6_d15", "table1_f6_d20"})
-    c.push_back({s, s, "fig5", false, false});
+    c.push_back({s, s, "fig5", false, false, -1, ""});
+  // Depth correction (issue 8): every case again with step 2 (no plots), and its own scenario.
+  const std::size_t n = c.size();
+  for (std::size_t i = 0; i < n; ++i)
+    c.push_back({c[i].name + "_depth", c[i].file, "depth", c[i].estimated_override, c[i].estimated, 1, c[i].name});
+  c.push_back({"depth_correction_off", "depth_correction", "depth", false, false, 0, ""});
+  c.push_back({"depth_correction", "depth_correction", "depth", false, false, -1, "depth_correction_off"});
   return c;
 }
 
@@ -117,7 +125,8 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
       ov.push_back("epipoles.source=estimated");
       ov.push_back("scene=" + scene.string());
     }
-    if (cases[i].name == "fig6_noise") ov.push_back("sim.seed=1");
+    if (cases[i].file == "fig6_noise") ov.push_back("sim.seed=1");
+    if (cases[i].depth >= 0) ov.push_back(cases[i].depth ? "controller.depth_correction=true" : "controller.depth_correction=false");
     if (options.quick) {
       ov.push_back("sim.dt_s=0.02");
       if (cases[i].estimated) ov.push_back("camera.rate_hz=10");
@@ -134,7 +143,8 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
       RunOptions ro;
       ro.scenario_path = (scenarios / (c.file + ".yaml")).string();
       ro.overrides = r.overrides;
-      ro.overrides.push_back("output.plots=true");
+      const bool plots = c.group != "depth";
+      if (plots) ro.overrides.push_back("output.plots=true");
       ro.out_dir = (dir / "runs" / c.name).string();
       ro.progress = false;
       std::ostringstream o, e;
@@ -149,7 +159,7 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
           e << "episervo: " << ex.what() << "\n";
           r.status = kExitBadInput;
         }
-        if (r.ran && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
+        if (r.ran && plots && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
           e << "episervo: reproduce: " << c.name << ": the run's plots were not written\n";
           r.status = kExitFailure;
         }
@@ -372,6 +382,7 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
     const CaseResult& r = results[i];
+    if (c.group == "depth") continue;  // in the depth section below
     const std::string rd = "runs/" + c.name;
     if (!r.ran) {
       md << "| `" << c.name << "` | " << (c.estimated ? "estimated" : "analytic")
@@ -388,6 +399,32 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
        << "/plots/inputs.png), [summary](" << rd << "/summary.json) |\n";
   }
   md << "\n";
+
+  // Depth correction.
+  md << "## Depth correction (step 2, `controller.depth_correction`)\n\n"
+        "Every case again with the second step (runs `runs/<case>_depth/`), which drives the robot along its "
+        "axis until the epipole of the pair (initial image, current image) equals e_cx(0) (README, *The method*), "
+        "and `depth_correction` (config/scenarios/depth_correction.yaml, a start near the target's axis where "
+        "step 1 leaves metres of depth).\n\n";
+  md << "| case | epipoles | start (x, z, φ) | final z, step 1 only [m] | final z, with step 2 [m] | final x [m] | "
+        "final φ [deg] | step 2 | from t [s] | passed target |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Case& c : cases) {
+    if (c.without.empty()) continue;
+    md << "| `" << c.without << "` | " << (c.estimated ? "estimated" : "analytic") << " | ";
+    if (!okCase(c.name) || !okCase(c.without)) {
+      md << "— | run failed | | | | | | |\n";
+      continue;
+    }
+    const sim::RunSummary& a = by_name[c.without]->summary;
+    const sim::RunSummary& b = by_name[c.name]->summary;
+    md << poseText(by_name[c.name]->scenario) << " | " << signedFixed(a.final_pose.z, 4) << " | "
+       << signedFixed(b.final_pose.z, 4) << " | " << signedFixed(b.final_pose.x, 4) << " | "
+       << signedFixed(b.final_pose.phi * kRadToDeg, 3) << " | " << b.depth_correction << " | "
+       << (b.depth_step_start_s >= 0.0 ? fixed(b.depth_step_start_s, 2) : std::string("—")) << " | "
+       << yesNo(b.passed_target) << " |\n";
+  }
+  md << "\nWhat step 2 leaves: with analytic epipoles, the lateral error of step 1 seen along the bearing from "
+        "the initial pose, |x| |z0/x0|; with estimated ones, also the estimation error of e_i against e_cx(0).\n\n";
 
   // Figures.
   md << "## Figures\n\n";

@@ -79,6 +79,7 @@ std::string lawLabel(control::Law law) {
     case control::Law::Terminal: return "terminal (v = 0)";
     case control::Law::Hold: return "hold (no measurement)";
     case control::Law::Stop: return "stop (degenerate)";
+    case control::Law::Depth: return "depth (step 2)";
   }
   return control::toString(law);
 }

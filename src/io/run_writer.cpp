@@ -76,7 +76,9 @@ const std::vector<std::string>& logColumns() {
       "step", "t_s", "x_m", "z_m", "phi_rad", "ecx_px", "etx_px", "ecx_ref_px", "etx_ref_px",
       "v_mps", "w_radps", "law", "valid", "ecx_true_px", "etx_true_px", "ecx_ref_dot_pxps",
       "etx_ref_dot_pxps", "sc_px", "st_px", "psi_rad", "phi_minus_psi_rad", "v_cmd_mps", "w_cmd_radps",
-      "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal"};
+      "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
+      "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
+      "initial_valid", "initial_inliers", "initial_refusal"};
   return columns;
 }
 
@@ -120,7 +122,7 @@ inline char* put(char* p, const char* s) {
 }  // namespace
 
 void LogWriter::write(const sim::StepRecord& r) {
-  char line[1024];
+  char line[2048];
   char* end = line + sizeof(line) - 32;
   char* p = line;
   p = put(p, end, r.step);
@@ -153,6 +155,17 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, r.estimate.parallax_ratio);
   p = put(p, end, static_cast<long>(r.estimate.flags));
   p = put(p, r.estimate.refusal ? r.estimate.refusal : "");
+  const sim::ThirdViewRecord& tv = r.third_view;
+  p = put(p, control::toString(tv.step));
+  p = put(p, end, tv.measured.ei);
+  p = put(p, end, tv.measured.eip);
+  p = put(p, end, tv.analytic.ei);
+  p = put(p, end, tv.analytic.eip);
+  p = put(p, end, tv.sz);
+  p = put(p, end, tv.phi_hat);
+  p = put(p, end, static_cast<long>(tv.valid ? 1 : 0));
+  p = put(p, end, static_cast<long>(tv.inliers));
+  p = put(p, tv.refusal ? tv.refusal : "");
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }
@@ -185,6 +198,8 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["max_z_m"] = s.max_z_m;
   j["steps"] = s.steps;
   j["simulated_time_s"] = s.simulated_time_s;
+  j["depth_correction"] = s.depth_correction;
+  j["depth_step_start_s"] = s.depth_step_start_s >= 0.0 ? nlohmann::ordered_json(s.depth_step_start_s) : nlohmann::ordered_json();
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
   return j.dump(2) + "\n";

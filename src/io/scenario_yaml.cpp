@@ -218,6 +218,10 @@ std::vector<KeyDef> keyTable() {
     key("controller.N", [](auto& s) -> auto& { return s.controller.N; }, "rad/s", "bounded-law angular gain N of (15), > 0"),
     key("controller.singular_ecx_px", [](auto& s) -> auto& { return s.controller.singular_ecx_px; }, "px", "amplitude of e_cx^d(0) when starting within T_h of the singularity, >= 0"),
     key("controller.boundary_layer_px", [](auto& s) -> auto& { return s.controller.boundary_layer_px; }, "px", "minimum boundary-layer width Phi_0 of the terminal phase's rotation, >= 0"),
+    key("controller.depth_correction", [](auto& s) -> auto& { return s.controller.depth_correction; }, "-", "step 2: after step 1, correct the depth with the epipole of the pair (initial, current) (README, The method)"),
+    key("controller.depth_M_mps", [](auto& s) -> auto& { return s.controller.depth_M_mps; }, "m/s", "step-2 translational gain M_z, > 0"),
+    key("controller.depth_boundary_layer_m", [](auto& s) -> auto& { return s.controller.depth_boundary_layer_m; }, "m", "step 2's boundary layer delta_z, as a depth error (at the believed d): Phi_z = |b_z| delta_z, > 0"),
+    key("controller.depth_min_bearing_rad", [](auto& s) -> auto& { return s.controller.depth_min_bearing_rad; }, "rad", "depth unobservable (step 2 not started) when |atan(e_tx(0)/alpha_x)| is below this, in (0, pi/2)"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),

@@ -31,6 +31,22 @@ vision::EstimatorOptions optionsOf(const EpipolesConfig& c) {
   o.min_parallax_px = c.min_parallax_px;
   return o;
 }
+
+/// The estimator's statistics as recorded in the log.
+void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
+  rec.frame = true;
+  rec.points = static_cast<int>(st.points_given);
+  rec.inliers = static_cast<int>(st.inliers);
+  rec.sampson_rms_px = st.sampson_rms_px;
+  rec.parallax_ratio = st.parallax_ratio;
+  rec.flags = (st.too_few_points ? kFlagTooFewPoints : 0u) | (st.wrong_shape ? kFlagWrongShape : 0u) |
+              (st.degenerate ? kFlagDegenerate : 0u) | (st.epipole_at_infinity ? kFlagEpipoleAtInfinity : 0u) |
+              (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u);
+  rec.refusal = st.refusalReason();
+}
+
+/// Heading of a relative rotation X_t = R X_c (planar motion: R = R_y(-phi)) [rad].
+double headingOfRotation(const Eigen::Matrix3d& R) { return std::atan2(R(2, 0) - R(0, 2), R(0, 0) + R(2, 2)); }
 }  // namespace
 
 EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
@@ -41,7 +57,9 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
       estimator_(optionsOf(sc.epipoles)),
       noise_{sc.camera.noise_px, sc.camera.outlier_ratio},
       rotation_tolerance_(sc.epipoles.rotation_tolerance),
-      rng_current_(sc.sim.seed, 1) {
+      rng_current_(sc.sim.seed, 1),
+      third_view_(sc.controller.depth_correction),
+      estimator_initial_(optionsOf(sc.epipoles)) {
   vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
   if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.min_points))
     throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +
@@ -57,6 +75,16 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
   matches_.current.reserve(n);
   matches_.target.reserve(n);
   matches_.is_outlier.reserve(n);
+  if (third_view_) {
+    for (vision::ImagePoints* p : {&initial_, &current_corrupted_}) {
+      p->ids.reserve(n);
+      p->pixels.reserve(n);
+    }
+    matches_initial_.ids.reserve(n);
+    matches_initial_.current.reserve(n);
+    matches_initial_.target.reserve(n);
+    matches_initial_.is_outlier.reserve(n);
+  }
 }
 
 void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& rec) {
@@ -64,16 +92,8 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
   vision::matchCorrespondences(current_, target_, matches_);
   vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
   const vision::EstimatorStats st = estimator_.estimate(matches_, believed_camera_, estimate_);
-
-  rec.frame = true;
-  rec.points = static_cast<int>(st.points_given);
-  rec.inliers = static_cast<int>(st.inliers);
-  rec.sampson_rms_px = st.sampson_rms_px;
-  rec.parallax_ratio = st.parallax_ratio;
-  rec.flags = (st.too_few_points ? kFlagTooFewPoints : 0u) | (st.wrong_shape ? kFlagWrongShape : 0u) |
-              (st.degenerate ? kFlagDegenerate : 0u) | (st.epipole_at_infinity ? kFlagEpipoleAtInfinity : 0u) |
-              (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u);
-  rec.refusal = st.refusalReason();
+  recordStats(st, rec);
+  if (third_view_) measureThirdView(m.initial);
 
   m.valid = st.accepted() && std::isfinite(estimate_.epipoles.ecx) && std::isfinite(estimate_.epipoles.etx);
   m.rotation_only = false;
@@ -107,6 +127,35 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
       rec.refusal = "";
     }
   }
+}
+
+void EpipoleSensor::measureThirdView(control::ThirdViewMeasurement& m) {
+  // The current image as corrupted for the target pair: the same points, the same noise.
+  current_corrupted_.ids.assign(matches_.ids.begin(), matches_.ids.end());
+  current_corrupted_.pixels.assign(matches_.current.begin(), matches_.current.end());
+  m.valid = false;
+  if (!has_initial_) {
+    // The first frame is the initial image (zero baseline: no estimate at this frame).
+    initial_.ids = current_corrupted_.ids;
+    initial_.pixels = current_corrupted_.pixels;
+    has_initial_ = true;
+    // The initial pose's heading relative to the target, from this frame's (initial, target) estimate.
+    initial_heading_ = headingOfRotation(estimate_.R);
+    third_record_ = EstimateRecord{};
+    return;
+  }
+  vision::matchCorrespondences(current_corrupted_, initial_, matches_initial_);
+  const vision::EstimatorStats st = estimator_initial_.estimate(matches_initial_, believed_camera_, estimate_initial_);
+  recordStats(st, third_record_);
+  // In the pair (current, initial) the initial image plays the target's part: its epipole
+  // (the current centre seen in it) is e_i, the current image's epipole is e'_i.
+  m.e.ei = estimate_initial_.epipoles.etx;
+  m.e.eip = estimate_initial_.epipoles.ecx;
+  m.valid = st.accepted() && std::isfinite(m.e.ei) && std::isfinite(m.e.eip);
+  // Heading: phi = (phi - phi0) from this pair's rotation + phi0 from the first frame's. Rotations
+  // are well conditioned at these baselines, unlike the epipoles of the three-view identity.
+  m.phi = geometry::wrapAngle(headingOfRotation(estimate_initial_.R) + initial_heading_);
+  m.has_heading = m.valid && std::isfinite(m.phi);
 }
 
 bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,

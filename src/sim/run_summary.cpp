@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace episervo {
 namespace sim {
@@ -27,6 +28,8 @@ void RunStatistics::add(const StepRecord& r) {
   if (has_prev_ && r.law != prev_law_) ++s_.law_switches;
   prev_law_ = r.law;
   has_prev_ = true;
+  if (r.third_view.step == control::Step::Depth && s_.depth_step_start_s < 0.0) s_.depth_step_start_s = r.t;
+  if (r.third_view.step == control::Step::DepthUnobservable) s_.depth_correction = "unobservable";
   if (r.t <= T_ && r.measurement_valid) {
     sum_c_ += r.sc * r.sc;
     sum_t_ += r.st * r.st;
@@ -41,6 +44,9 @@ void RunStatistics::add(const StepRecord& r) {
 
 RunSummary RunStatistics::finish() const {
   RunSummary out = s_;
+  if (!depth_enabled_) out.depth_correction = "off";
+  else if (out.depth_step_start_s >= 0.0) out.depth_correction = "started";
+  else if (std::string(out.depth_correction) != "unobservable") out.depth_correction = "not_started";
   if (n_track_ > 0) {
     out.mse_xi_c_px2 = sum_c_ / static_cast<double>(n_track_);
     out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);

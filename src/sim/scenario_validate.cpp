@@ -116,6 +116,13 @@ void Scenario::validate() const {
   requirePositive("controller.N", controller.N);
   requireNonNegative("controller.singular_ecx_px", controller.singular_ecx_px);
   requireNonNegative("controller.boundary_layer_px", controller.boundary_layer_px);
+  requirePositive("controller.depth_M_mps", controller.depth_M_mps);
+  requirePositive("controller.depth_boundary_layer_m", controller.depth_boundary_layer_m);
+  requireFinite("controller.depth_min_bearing_rad", controller.depth_min_bearing_rad);
+  if (!(controller.depth_min_bearing_rad > 0.0 && controller.depth_min_bearing_rad < kHalfPi)) {
+    throw ConfigError("controller.depth_min_bearing_rad",
+                      "expected a number in (0, pi/2), got " + show(controller.depth_min_bearing_rad));
+  }
 
   // sim
   requirePositive("sim.duration_s", sim.duration_s);

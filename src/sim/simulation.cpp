@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "episervo/geometry/third_view.h"
 #include "episervo/sim/epipole_sensor.h"
 
 namespace episervo {
@@ -24,6 +25,10 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   p.singular_amplitude = c.singular_ecx_px;
   p.boundary_layer = c.boundary_layer_px;
   p.control_period = sc.sim.dt_s;
+  p.depth_correction = c.depth_correction;
+  p.Mz = c.depth_M_mps;
+  p.depth_boundary_layer = c.depth_boundary_layer_m;
+  p.depth_min_bearing = c.depth_min_bearing_rad;
   return p;
 }
 
@@ -53,6 +58,7 @@ bool Simulation::measure(long k) {
     measurement_.e = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
     measurement_.branch = geometry::analyticBranch(pose_);
     measurement_.valid = std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
+    measureThirdViewAnalytic();
     return true;
   }
   // Frame j is due at t_j = j / rate; it is taken at the first control period k dt >= t_j.
@@ -75,7 +81,7 @@ bool Simulation::step(StepRecord& r) {
   if (k_ > 0) measure(k_);
   // Degenerate frames whose homography is not a rotation: no parallax usable and no heading.
   // Before arrival this ends the servo; after it (terminal rotation under way) they are held.
-  if (k_ > 0 && estimated() && !task_.hasArrived() &&
+  if (k_ > 0 && estimated() && !task_.hasArrived() && task_.getStep() != control::Step::Depth &&
       degenerate_frames_ >= scenario_.epipoles.degenerate_frames_to_stop)
     task_.stop();
   const vpColVector& u = task_.computeControlLaw(t, measurement_);
@@ -96,15 +102,37 @@ bool Simulation::step(StepRecord& r) {
   r.law = task_.getLaw();
   r.estimate = estimate_;
   if (k_ == 0) r.estimate.frame = estimated();
+  recordThirdView(r);
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
   return true;
 }
 
+void Simulation::measureThirdViewAnalytic() {
+  control::ThirdViewMeasurement& m = measurement_.initial;
+  m.e = geometry::thirdViewEpipoles(pose_, scenario_.robot.initial_pose, scenario_.camera.alphaX());
+  m.valid = scenario_.controller.depth_correction && std::isfinite(m.e.ei) && std::isfinite(m.e.eip);
+}
+
+void Simulation::recordThirdView(StepRecord& r) const {
+  ThirdViewRecord& tv = r.third_view;
+  tv.step = task_.getStep();
+  tv.measured = measurement_.initial.e;
+  tv.valid = measurement_.initial.valid;
+  tv.analytic = geometry::thirdViewEpipoles(pose_, scenario_.robot.initial_pose, scenario_.camera.alphaX());
+  tv.sz = task_.getDepthError();
+  tv.phi_hat = task_.getThirdViewHeading();
+  if (sensor_) {
+    tv.inliers = sensor_->lastThirdViewRecord().inliers;
+    tv.refusal = sensor_->lastThirdViewRecord().refusal;
+  }
+}
+
 RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observer) {
   RunStatistics stats(scenario_.name, scenario_.controller.T_s, scenario_.sim.converged_x_m,
                       scenario_.sim.converged_phi_deg * kDegToRad, scenario_.sim.passed_target_m);
+  stats.setDepthCorrection(scenario_.controller.depth_correction);
   StepRecord r;
   while (step(r)) {
     stats.add(r);

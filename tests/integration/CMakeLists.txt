@@ -34,3 +34,7 @@ episervo_add_gtest(episervo_reproduce_tests
   SOURCES test_reproduce.cpp
   LIBS episervo_io nlohmann_json::nlohmann_json)
 add_dependencies(episervo_reproduce_tests episervo)
+# Depth correction, step 2 (issue 8): analytic poses, the unobservable start, estimated with noise.
+episervo_add_gtest(episervo_depth_tests
+  SOURCES test_depth_correction.cpp
+  LIBS episervo_io episervo_core)

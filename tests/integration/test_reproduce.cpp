@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -96,6 +97,22 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
   for (const auto& c : analytic) {
     const auto j = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
     EXPECT_TRUE(j.at("converged").get<bool>()) << c;
+  }
+  // The depth-correction section: every case with and without step 2, and its own scenario.
+  EXPECT_NE(report.find("## Depth correction"), std::string::npos);
+  for (const auto& group : {analytic, estimated})
+    for (const auto& c : group) {
+      const auto j = nlohmann::json::parse(readFile(out / "runs" / (c + "_depth") / "summary.json"));
+      EXPECT_EQ(j.at("depth_correction").get<std::string>(), "started") << c;
+      const auto k = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
+      EXPECT_EQ(k.at("depth_correction").get<std::string>(), "off") << c;
+    }
+  {
+    const auto with = nlohmann::json::parse(readFile(out / "runs" / "depth_correction" / "summary.json"));
+    const auto without = nlohmann::json::parse(readFile(out / "runs" / "depth_correction_off" / "summary.json"));
+    EXPECT_LE(std::fabs(with.at("final").at("z_m").get<double>()), 0.05);
+    EXPECT_GE(std::fabs(without.at("final").at("z_m").get<double>()), 1.0);
+    EXPECT_NE(report.find("`depth_correction_off`"), std::string::npos);
   }
   // Quick mode: the runs used dt = 20 ms.
   const auto j = nlohmann::json::parse(readFile(out / "runs" / "fig2_a" / "summary.json"));

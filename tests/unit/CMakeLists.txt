@@ -1,5 +1,5 @@
 episervo_add_gtest(episervo_core_tests
-  SOURCES test_geometry.cpp test_unicycle.cpp test_control.cpp
+  SOURCES test_geometry.cpp test_unicycle.cpp test_control.cpp test_depth_correction.cpp
   LIBS episervo_core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)
   add_subdirectory(vision)

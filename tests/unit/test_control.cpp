@@ -16,7 +16,7 @@ namespace geo = episervo::geometry;
 namespace {
 constexpr double kAlpha = 600.0;
 ctl::EpipoleMeasurement measure(const geo::Pose2& p) {
-  return {geo::analyticEpipoles(p, kAlpha), geo::analyticBranch(p), true};
+  return {geo::analyticEpipoles(p, kAlpha), geo::analyticBranch(p), true, false, 0.0, {}};
 }
 }  // namespace
 

@@ -45,12 +45,23 @@
 /// }
 /// \endcode
 /// computeControlLaw() allocates nothing and does no I/O.
+///
+/// Step 2, depth correction (`depth_correction`, off by default; control/depth_correction.h):
+/// once the terminal phase is in force (t > T or arrival) and the heading measured from the third
+/// view is aligned, \f$|\alpha_{x,e}\tan\hat\phi| \le \Phi\f$, the task switches (latched) to
+/// \f$v = -M_z\,\mathrm{sat}((e_i - e_{cx}(0))/\Phi_z)\,\mathrm{sign}(b_z)\f$,
+/// \f$\omega = -N\,\mathrm{sat}(\alpha_{x,e}\tan\hat\phi/\Phi)\f$ on the epipoles of the pair
+/// (initial, current) given in EpipoleMeasurement::initial. When the initial pose is on the target's
+/// axis (|atan(e_tx(0)/alpha)| < depth_min_bearing) the third view carries no depth information:
+/// step 2 never starts (Step::DepthUnobservable) and step 1's terminal behaviour is kept.
 
 #include <visp3/core/vpColVector.h>
 
+#include "episervo/control/depth_correction.h"
 #include "episervo/control/laws.h"
 #include "episervo/control/references.h"
 #include "episervo/geometry/epipoles.h"
+#include "episervo/geometry/third_view.h"
 
 namespace episervo {
 namespace control {
@@ -70,6 +81,10 @@ struct EpipolarSmcParams {
   double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
   double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
   double control_period = 0.01;       ///< Delta t [s], > 0
+  bool depth_correction = false;      ///< enable step 2 (depth from the third view)
+  double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
+  double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
+  double depth_min_bearing = 0.05;    ///< |atan(e_tx(0)/alpha)| below this: depth unobservable [rad], in (0, pi/2)
   /// Throws std::invalid_argument naming the first bad member.
   void validate() const;
 };
@@ -80,9 +95,29 @@ enum class Law {
   Bounded,     ///< (15)
   Terminal,    ///< after T: v = 0, w from (15) with a boundary layer
   Hold,        ///< no valid measurement: zero command
-  Stop         ///< stopped by the caller (stop()): zero command from then on
+  Stop,        ///< stopped by the caller (stop()): zero command from then on
+  Depth        ///< step 2: depth correction from the third view
 };
 const char* toString(Law law);
+
+/// The step in force (the `servo_step` column of log.csv).
+enum class Step {
+  Epipoles,          ///< step 1: the paper's servo (and its terminal phase)
+  Depth,             ///< step 2: depth correction from the third view (latched)
+  DepthUnobservable  ///< step 1 for good: depth correction asked, initial pose on the target's axis
+};
+const char* toString(Step step);
+
+/// The epipoles of the pair (initial image, current image), for step 2.
+struct ThirdViewMeasurement {
+  geometry::ThirdViewEpipoles e;  ///< e_i (current centre in the initial image), e'_i [px]
+  bool valid = false;             ///< false: not measured or refused (step 2 then holds)
+  /// The heading relative to the target is measured directly (estimated source: the rotations of
+  /// the pairs (current, initial) and (initial, target) composed): step 2 uses `phi` instead of the
+  /// three-view identity geometry::headingFromThreeViews().
+  bool has_heading = false;
+  double phi = 0.0;               ///< with has_heading: heading relative to the target view [rad]
+};
 
 /// One measurement of the epipoles, as the task receives it.
 struct EpipoleMeasurement {
@@ -94,6 +129,7 @@ struct EpipoleMeasurement {
   /// The task then enters the terminal phase and turns in place to phi = 0.
   bool rotation_only = false;
   double phi = 0.0;        ///< with rotation_only: heading relative to the target view [rad]
+  ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
 };
 
 class EpipolarSmcTask {
@@ -130,8 +166,25 @@ public:
   const geometry::EpipolarAngles& getAngles() const { return angles_; }
   /// The law in force at the last step.
   Law getLaw() const { return law_; }
+  /// The last command [v (m/s), w (rad/s)] (what computeControlLaw() returned).
+  const vpColVector& getCommand() const { return u_; }
   /// Boundary-layer width used in the terminal phase [px].
   double terminalBoundaryLayer() const;
+
+  /// The step in force at the last computeControlLaw() (Step::Epipoles before any).
+  Step getStep() const { return step_; }
+  /// Time step 2 started [s], or a negative value if it has not.
+  double depthStepStartTime() const { return depth_start_; }
+  /// Step-2 quantities of the last step: heading from the three views [rad], s_z [px] (0 outside step 2).
+  double getThirdViewHeading() const { return phi_hat_; }
+  double getDepthError() const { return sz_; }
+  /// Boundary-layer width of s_z [px]: Phi_z = |b_z| max(delta_z, 2 M_z dt), |b_z| from depthGainAtGoal():
+  /// a depth error delta_z (at the believed d) fills it; the discrete gain |b_z| M_z dt / Phi_z is <= 1/2.
+  double depthBoundaryLayer() const;
+  /// Boundary layer of step 2's rotation [px]: max(terminalBoundaryLayer(), alpha tan T_h). Step 2
+  /// starts with |phi_hat| <= T_h, so the rotation is proportional (gain N / T_h) in that band: it
+  /// filters the heading's measurement noise instead of switching on it.
+  double depthHeadingBoundaryLayer() const;
 
 private:
   EpipolarSmcParams params_;
@@ -144,6 +197,14 @@ private:
   bool initialized_ = false;
   bool arrived_ = false;
   bool stopped_ = false;
+  // Step 2 (depth correction).
+  const vpColVector& depthStep(const ThirdViewMeasurement& m);
+  double thirdViewHeading(const ThirdViewMeasurement& m) const;
+  double ecx0_ = 0.0, etx0_ = 0.0;  ///< measured e(0) [px]
+  bool depth_observable_ = true;
+  double depth_start_ = -1.0;
+  double phi_hat_ = 0.0, sz_ = 0.0;
+  Step step_ = Step::Epipoles;
 };
 
 }  // namespace control

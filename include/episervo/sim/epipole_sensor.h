@@ -12,6 +12,12 @@
 /// Randomness: sim::Random streams 1 (current image) and 2 (target image) of `sim.seed`.
 /// The branch (cheirality) starts as the teach-by-showing one (target ahead, robot behind the
 /// target) and changes only when kBranchFrames consecutive accepted frames agree on the change.
+///
+/// Third view (`controller.depth_correction`, step 2): the first frame's current points (noisy,
+/// with its outliers) are stored as the INITIAL image. Every later frame also estimates the pair
+/// (current, initial) with a second estimator, from the same current points (one image, one noise
+/// draw) matched to the initial image by landmark id: landmarks seen in all three views. It gives
+/// EpipoleMeasurement::initial (e_i = the epipole in the initial image, e'_i in the current one).
 
 #include <cstdint>
 #include <string>
@@ -47,6 +53,10 @@ public:
   const vision::ImagePoints& targetPoints() const { return target_; }
   const vision::Correspondences& lastCorrespondences() const { return matches_; }
   const vision::EpipoleEstimate& lastEstimate() const { return estimate_; }
+  /// Third view: the initial image (empty until the first frame or without depth correction).
+  const vision::ImagePoints& initialPoints() const { return initial_; }
+  /// Third view: the last frame's estimator statistics of the pair (current, initial).
+  const EstimateRecord& lastThirdViewRecord() const { return third_record_; }
 
 private:
   const vision::Scene& scene_;
@@ -66,6 +76,17 @@ private:
   geometry::Branch branch_;
   geometry::Branch candidate_;
   int candidate_frames_ = 0;
+  // Third view (depth correction).
+  void measureThirdView(control::ThirdViewMeasurement& m);
+  bool third_view_ = false;
+  bool has_initial_ = false;
+  vision::EpipoleEstimator estimator_initial_;
+  vision::ImagePoints initial_;
+  vision::ImagePoints current_corrupted_;  ///< this frame's current points after noise and outliers
+  vision::Correspondences matches_initial_;
+  vision::EpipoleEstimate estimate_initial_;
+  EstimateRecord third_record_;
+  double initial_heading_ = 0.0;  ///< phi0 from the first frame's rotation [rad]
 };
 
 /// Bits of EstimateRecord::flags (the `flags` column of log.csv).

@@ -27,6 +27,10 @@ struct RunSummary {
   long steps = 0;                  ///< rows
   bool crossed_singularity = false;  ///< the measured e_cx took the sign opposite to e_cx(0) during t <= T/2
   double simulated_time_s = 0.0;   ///< duration covered [s]
+  /// Depth correction (step 2): "off", "unobservable" (initial pose on the target's axis),
+  /// "not_started" (the switching condition never held) or "started".
+  const char* depth_correction = "off";
+  double depth_step_start_s = -1.0;  ///< time step 2 started [s]; -1 if it did not
 };
 
 /// Accumulates a RunSummary from StepRecords.
@@ -45,6 +49,11 @@ private:
   bool has_prev_ = false;
   control::Law prev_law_ = control::Law::Hold;
   double first_ecx_sign_ = 0.0;
+  bool depth_enabled_ = false;
+
+public:
+  /// Whether the run asked for the depth correction (sets RunSummary::depth_correction).
+  void setDepthCorrection(bool enabled) { depth_enabled_ = enabled; }
 };
 
 }  // namespace sim

@@ -78,6 +78,10 @@ struct ControllerConfig {
   double N = 0.4;         ///< bounded-law angular gain N of (15) [rad/s]
   double singular_ecx_px = 100.0;  ///< amplitude of e_cx^d(0) when starting within T_h of the singularity [px]
   double boundary_layer_px = 2.0;  ///< Phi_0: minimum boundary-layer width of the terminal phase [px], >= 0
+  bool depth_correction = false;          ///< step 2: correct the depth from the third view (initial image)
+  double depth_M_mps = 0.5;               ///< step-2 translational gain M_z [m/s], > 0
+  double depth_boundary_layer_m = 0.2;    ///< delta_z: boundary layer of step 2, as a depth at the believed d [m], > 0
+  double depth_min_bearing_rad = 0.05;    ///< |atan(e_tx(0)/alpha_x)| below this: depth unobservable [rad], (0, pi/2)
 };
 
 struct SimConfig {

@@ -65,6 +65,9 @@ private:
   bool estimated() const { return scenario_.epipoles.source == EpipolesConfig::Source::Estimated; }
   /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
   bool measure(long k);
+  /// Analytic source: the pair (initial, current) of the depth correction (valid only when enabled).
+  void measureThirdViewAnalytic();
+  void recordThirdView(StepRecord& record) const;
 
   Scenario scenario_;
   control::EpipolarSmcTask task_;

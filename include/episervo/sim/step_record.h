@@ -23,6 +23,18 @@ struct EstimateRecord {
   const char* refusal = "";      ///< name of the first refusing flag, "" when accepted
 };
 
+/// The depth correction's quantities at a step (step 2; the pair (initial, current)).
+struct ThirdViewRecord {
+  control::Step step = control::Step::Epipoles;  ///< step in force
+  geometry::ThirdViewEpipoles measured;  ///< e_i, e'_i the task received [px]
+  bool valid = false;                    ///< the task received a valid third-view measurement
+  geometry::ThirdViewEpipoles analytic;  ///< e_i, e'_i at the true pose with the true alpha_x [px]
+  double sz = 0.0;                       ///< s_z = e_i - e_cx(0) [px] (0 without a valid measurement)
+  double phi_hat = 0.0;                  ///< heading from the three views [rad] (0 without one)
+  int inliers = 0;                       ///< estimated source: inliers of the pair (current, initial)
+  const char* refusal = "";              ///< estimated source: its refusal, "" when accepted
+};
+
 struct StepRecord {
   long step = 0;                 ///< control period index, from 0
   double t = 0.0;                ///< time [s]
@@ -38,6 +50,7 @@ struct StepRecord {
   robot::Twist applied;          ///< after the actuator limits [m/s, rad/s]
   control::Law law = control::Law::Hold;
   EstimateRecord estimate;       ///< estimated source: the frame's statistics (held between frames)
+  ThirdViewRecord third_view;    ///< depth correction (step 2)
 };
 
 }  // namespace sim

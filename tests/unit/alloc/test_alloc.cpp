@@ -424,3 +424,41 @@ TEST(Allocations, EstimatedSourceAllocatesOnlyAtCameraFrames) {
 }
 
 }  // namespace
+
+// Depth correction (step 2): computeControlLaw in step 2, and the whole analytic loop with
+// controller.depth_correction (the third view's epipoles every period) allocate nothing.
+TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
+  const eg::Pose2 c0{-2.0, -25.0, -5.0 * kDeg};
+  ec::EpipolarSmcParams p;
+  p.depth_correction = true;
+  ec::EpipolarSmcTask task(p);
+  task.initialize(measure(c0));
+  ec::EpipoleMeasurement m = measure({0.0, -1.0, 0.01});
+  m.initial.e = eg::thirdViewEpipoles({0.0, -1.0, 0.01}, c0, 600.0);
+  m.initial.valid = true;
+  task.computeControlLaw(110.0, m);
+  ASSERT_EQ(task.getLaw(), ec::Law::Depth);
+  Counters counted;
+  double sink = 0.0;
+  {
+    Counting counting;
+    for (int i = 0; i < 100000; ++i) sink += task.computeControlLaw(110.0 + 1e-4 * i, m)[0];
+    counted = counting.counters();
+  }
+  EXPECT_TRUE(std::isfinite(sink));
+  EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
+
+  es::Scenario sc = analyticScenario(c0);
+  sc.controller.depth_correction = true;
+  es::Simulation sim(sc);
+  es::StepRecord r;
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
+  {
+    Counting counting;
+    while (sim.step(r)) {
+    }
+    counted = counting.counters();
+  }
+  EXPECT_EQ(sim.task().getStep(), ec::Step::Depth);
+  EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
+}

@@ -71,6 +71,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.N, b.controller.N);
   EXPECT_EQ(a.controller.singular_ecx_px, b.controller.singular_ecx_px);
   EXPECT_EQ(a.controller.boundary_layer_px, b.controller.boundary_layer_px);
+  EXPECT_EQ(a.controller.depth_correction, b.controller.depth_correction);
+  EXPECT_EQ(a.controller.depth_M_mps, b.controller.depth_M_mps);
+  EXPECT_EQ(a.controller.depth_boundary_layer_m, b.controller.depth_boundary_layer_m);
+  EXPECT_EQ(a.controller.depth_min_bearing_rad, b.controller.depth_min_bearing_rad);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.min_parallax_ratio, b.epipoles.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.min_parallax_px, b.epipoles.min_parallax_px);
@@ -328,8 +332,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 5 + controller 13 + sim 3 + output 4
-  EXPECT_EQ(docs.size(), 42u);
+  // name, scene + robot 3 + camera 6 + epipoles 9 + controller 16 + sim 6 + output 4
+  EXPECT_EQ(docs.size(), 46u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -505,6 +509,12 @@ TEST(Validate, NamesTheKey) {
   s = {};
   s.controller.boundary_layer_px = -1;
   EXPECT_EQ(keyOf(s), "controller.boundary_layer_px");
+  s = {};
+  s.controller.depth_M_mps = 0;
+  EXPECT_EQ(keyOf(s), "controller.depth_M_mps");
+  s = {};
+  s.controller.depth_min_bearing_rad = 0;
+  EXPECT_EQ(keyOf(s), "controller.depth_min_bearing_rad");
   s = {};
   s.controller.singular_ecx_px = std::nan("");
   EXPECT_EQ(keyOf(s), "controller.singular_ecx_px");

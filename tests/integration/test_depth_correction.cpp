@@ -1,0 +1,173 @@
+// Depth correction (step 2, issue #8) in closed loop.
+// Analytic epipoles: the Fig. 2 poses and 5 others end with |z| <= 5 cm, |x| <= 1 cm, |phi| <= 0.5 deg,
+// commands within the limits, z <= +1 cm throughout; step 1 is unchanged until step 2 starts; an
+// initial pose on the target's axis keeps step 1 (depth unobservable).
+// Estimated epipoles (sigma = 1 px, 10 seeds, (-7, -20, -12 deg)): worst |z| <= 20 cm, |x| <= 5 cm,
+// |phi| <= 1 deg.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <future>
+#include <string>
+#include <vector>
+
+#include "episervo/io/scenario_yaml.h"
+#include "episervo/io/scene_yaml.h"
+#include "episervo/sim/simulation.h"
+
+namespace sim = episervo::sim;
+namespace io = episervo::io;
+namespace ctl = episervo::control;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+struct Outcome {
+  sim::RunSummary summary;
+  std::vector<sim::StepRecord> rows;
+  double max_z = -1e9, max_v = 0.0, max_w = 0.0;
+  bool nonfinite = false;
+};
+
+Outcome runScenario(const sim::Scenario& sc, const episervo::vision::Scene* scene = nullptr, bool keep_rows = false) {
+  sim::Simulation s(sc, scene);
+  Outcome o;
+  o.summary = s.run([&](const sim::StepRecord& r) {
+    o.max_z = std::max(o.max_z, r.pose.z);
+    o.max_v = std::max(o.max_v, std::fabs(r.applied.v));
+    o.max_w = std::max(o.max_w, std::fabs(r.applied.w));
+    if (!std::isfinite(r.commanded.v) || !std::isfinite(r.commanded.w)) o.nonfinite = true;
+    if (keep_rows) o.rows.push_back(r);
+  });
+  return o;
+}
+
+sim::Scenario analytic(double x, double z, double phi_deg, bool depth) {
+  sim::Scenario sc;
+  sc.robot.initial_pose = {x, z, phi_deg * kDeg};
+  sc.controller.depth_correction = depth;
+  sc.sim.duration_s = sc.controller.T_s + 20.0;
+  return sc;
+}
+
+void expectWithinLimits(const Outcome& o, const sim::Scenario& sc, const std::string& what) {
+  EXPECT_FALSE(o.nonfinite) << what;
+  EXPECT_LE(o.max_v, sc.robot.max_v_mps + 1e-12) << what;
+  EXPECT_LE(o.max_w, sc.robot.max_w_radps + 1e-12) << what;
+}
+
+struct Pose {
+  double x, z, phi_deg;
+  bool leaves_depth;  // step 1 alone leaves more than 1 m of depth
+};
+std::string poseName(const ::testing::TestParamInfo<Pose>& info) {
+  auto n = [](double v) { return (v < 0 ? "m" : "p") + std::to_string(static_cast<int>(std::lround(std::fabs(v)))); };
+  return n(info.param.x) + "_" + n(info.param.z) + "_" + n(info.param.phi_deg);
+}
+}  // namespace
+
+class DepthAnalytic : public ::testing::TestWithParam<Pose> {};
+
+TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
+  const Pose& p = GetParam();
+  const sim::Scenario with = analytic(p.x, p.z, p.phi_deg, true), without = analytic(p.x, p.z, p.phi_deg, false);
+  const Outcome a = runScenario(with, nullptr, true), b = runScenario(without, nullptr, true);
+  const episervo::geometry::Pose2& f = a.summary.final_pose;
+  EXPECT_LE(std::fabs(f.z), 0.05) << "final z [m]";
+  EXPECT_LE(std::fabs(f.x), 0.01) << "final x [m]";
+  EXPECT_LE(std::fabs(f.phi), 0.5 * kDeg) << "final phi [rad]";
+  EXPECT_LE(a.max_z, 0.01) << "z must stay <= +1 cm";
+  expectWithinLimits(a, with, "with step 2");
+  EXPECT_STREQ(a.summary.depth_correction, "started");
+  EXPECT_STREQ(b.summary.depth_correction, "off");
+  // Step 2 starts in the terminal phase, and step 1 is the paper's run until then.
+  const double t2 = a.summary.depth_step_start_s;
+  ASSERT_GT(t2, 0.0);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t k = 0; k < a.rows.size() && a.rows[k].t < t2; ++k) {
+    ASSERT_EQ(a.rows[k].pose.x, b.rows[k].pose.x) << k;
+    ASSERT_EQ(a.rows[k].pose.z, b.rows[k].pose.z) << k;
+    ASSERT_EQ(a.rows[k].pose.phi, b.rows[k].pose.phi) << k;
+    ASSERT_EQ(a.rows[k].third_view.step, ctl::Step::Epipoles) << k;
+  }
+  for (const sim::StepRecord& r : a.rows) {
+    if (r.t >= t2) {
+      ASSERT_EQ(r.third_view.step, ctl::Step::Depth) << r.t;
+    }
+  }
+  // Step 2 never makes the depth error worse, and corrects it where step 1 left a real one.
+  EXPECT_LE(std::fabs(f.z), std::fabs(b.summary.final_pose.z) + 1e-9);
+  if (p.leaves_depth) {
+    EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.0) << "step 1 alone";
+  }
+  std::printf("(%g, %g, %g deg): final z without step 2 %.4f m, with %.4f m (step 2 from t = %.2f s)\n", p.x, p.z,
+              p.phi_deg, b.summary.final_pose.z, f.z, t2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fig2AndOthers, DepthAnalytic,
+                         ::testing::Values(Pose{-3, -8, -30, false}, Pose{-4, -14, 0, false}, Pose{7, -18, 9, false},
+                                           Pose{-7, -20, -12, false}, Pose{5, -10, 20, false},
+                                           Pose{-2, -25, -5, true}, Pose{8, -15, -25, true},
+                                           Pose{3, -6, 10, false}),
+                         poseName);
+
+// A real depth error left by step 1 (T too short for the distance: the robot arrives late).
+TEST(DepthAnalyticShortT, CorrectsTheDepthStepOneLeaves) {
+  sim::Scenario with = analytic(8, -15, -25, true), without = analytic(8, -15, -25, false);
+  with.controller.T_s = without.controller.T_s = 30.0;
+  with.sim.duration_s = without.sim.duration_s = 60.0;
+  const Outcome a = runScenario(with), b = runScenario(without);
+  EXPECT_GT(std::fabs(b.summary.final_pose.z), 3.0);
+  // What is left is the lateral error of step 1 seen along the bearing from C0: |x| |z0 / x0|.
+  EXPECT_LE(std::fabs(a.summary.final_pose.z), std::fabs(a.summary.final_pose.x) * 15.0 / 8.0 + 0.01);
+  EXPECT_LE(a.max_z, 0.01);
+  expectWithinLimits(a, with, "short T");
+}
+
+// x0 = 0 (or |atan(e_tx(0)/alpha)| below controller.depth_min_bearing_rad): the three centres are
+// collinear with the optical axes, e_i has no depth information. Step 2 never starts, every row
+// says depth_unobservable, and the run is step 1's.
+TEST(DepthUnobservable, OnTheTargetsAxisKeepsStepOne) {
+  for (const Pose& p : {Pose{0, -15, 10, false}, Pose{0.5, -15, 0, false}}) {
+    const sim::Scenario with = analytic(p.x, p.z, p.phi_deg, true), without = analytic(p.x, p.z, p.phi_deg, false);
+    const Outcome a = runScenario(with, nullptr, true), b = runScenario(without);
+    EXPECT_STREQ(a.summary.depth_correction, "unobservable");
+    EXPECT_LT(a.summary.depth_step_start_s, 0.0);
+    for (const sim::StepRecord& r : a.rows) ASSERT_EQ(r.third_view.step, ctl::Step::DepthUnobservable) << r.t;
+    EXPECT_EQ(a.summary.final_pose.x, b.summary.final_pose.x);
+    EXPECT_EQ(a.summary.final_pose.z, b.summary.final_pose.z);
+    EXPECT_EQ(a.summary.final_pose.phi, b.summary.final_pose.phi);
+    EXPECT_LE(std::fabs(a.summary.final_pose.phi), 0.5 * kDeg);
+    expectWithinLimits(a, with, "unobservable");
+  }
+}
+
+// Estimated epipoles: the (current, initial) pair estimated like the (current, target) one.
+TEST(DepthEstimated, NoiseOnePixelOverTenSeeds) {
+  const std::string path = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/depth_correction_noise.yaml";
+  auto job = [&](int seed) {
+    const sim::Scenario sc = io::loadScenario(path, {"sim.seed=" + std::to_string(seed)});
+    const episervo::vision::Scene scene = io::loadScene(sc.scene);
+    Outcome o = runScenario(sc, &scene);
+    expectWithinLimits(o, sc, "seed " + std::to_string(seed));
+    return o;
+  };
+  double worst_z = 0.0, worst_x = 0.0, worst_phi = 0.0;
+  for (int s = 1; s <= 10; s += 2) {
+    auto a = std::async(std::launch::async, job, s);
+    auto b = std::async(std::launch::async, job, s + 1);
+    for (const Outcome& o : {a.get(), b.get()}) {
+      EXPECT_STREQ(o.summary.depth_correction, "started");
+      worst_z = std::max(worst_z, std::fabs(o.summary.final_pose.z));
+      worst_x = std::max(worst_x, std::fabs(o.summary.final_pose.x));
+      worst_phi = std::max(worst_phi, std::fabs(o.summary.final_pose.phi));
+    }
+  }
+  EXPECT_LE(worst_z, 0.20);
+  EXPECT_LE(worst_x, 0.05);
+  EXPECT_LE(worst_phi, 1.0 * kDeg);
+  std::printf("estimated, sigma = 1 px, 10 seeds: worst |z| = %.4f m, |x| = %.4f m, |phi| = %.3f deg\n", worst_z,
+              worst_x, worst_phi / kDeg);
+}
