@@ -35,6 +35,10 @@ controller:
   N: 0.3
   singular_ecx_px: 90
   boundary_layer_px: 1.5
+  depth_correction: true
+  depth_M_mps: 0.4
+  depth_boundary_layer_m: 0.15
+  depth_min_bearing_rad: 0.07
 sim:
   dt_s: 0.02
   duration_s: 90
