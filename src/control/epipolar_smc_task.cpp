@@ -90,7 +90,6 @@ double EpipolarSmcTask::depthHeadingBoundaryLayer() const {
 }
 
 double EpipolarSmcTask::thirdViewHeading(const ThirdViewMeasurement& m) const {
-  if (m.has_heading && std::isfinite(m.phi)) return std::clamp(m.phi, -1.4, 1.4);
   return geometry::headingFromThreeViews(m.e, ecx0_, etx0_, params_.alpha_x);
 }
 

@@ -44,9 +44,6 @@ void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
               (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u);
   rec.refusal = st.refusalReason();
 }
-
-/// Heading of a relative rotation X_t = R X_c (planar motion: R = R_y(-phi)) [rad].
-double headingOfRotation(const Eigen::Matrix3d& R) { return std::atan2(R(2, 0) - R(0, 2), R(0, 0) + R(2, 2)); }
 }  // namespace
 
 EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
@@ -139,8 +136,6 @@ void EpipoleSensor::measureThirdView(control::ThirdViewMeasurement& m) {
     initial_.ids = current_corrupted_.ids;
     initial_.pixels = current_corrupted_.pixels;
     has_initial_ = true;
-    // The initial pose's heading relative to the target, from this frame's (initial, target) estimate.
-    initial_heading_ = headingOfRotation(estimate_.R);
     third_record_ = EstimateRecord{};
     return;
   }
@@ -152,10 +147,6 @@ void EpipoleSensor::measureThirdView(control::ThirdViewMeasurement& m) {
   m.e.ei = estimate_initial_.epipoles.etx;
   m.e.eip = estimate_initial_.epipoles.ecx;
   m.valid = st.accepted() && std::isfinite(m.e.ei) && std::isfinite(m.e.eip);
-  // Heading: phi = (phi - phi0) from this pair's rotation + phi0 from the first frame's. Rotations
-  // are well conditioned at these baselines, unlike the epipoles of the three-view identity.
-  m.phi = geometry::wrapAngle(headingOfRotation(estimate_initial_.R) + initial_heading_);
-  m.has_heading = m.valid && std::isfinite(m.phi);
 }
 
 bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,

@@ -191,12 +191,6 @@ TEST(DepthStep, SwitchingConditionAndLatch) {
   EXPECT_EQ(task.getLaw(), ctl::Law::Hold);
   EXPECT_EQ(h[0], 0.0);
   EXPECT_EQ(h[1], 0.0);
-  // A measured heading (estimated source) takes precedence over the identity.
-  ctl::EpipoleMeasurement with_phi = measure({0.0, -1.0, 0.0}, c0);
-  with_phi.initial.has_heading = true;
-  with_phi.initial.phi = 0.01;
-  task.computeControlLaw(105.0, with_phi);
-  EXPECT_DOUBLE_EQ(task.getThirdViewHeading(), 0.01);
   // initialize() resets the step.
   task.initialize(measure(c0, c0));
   EXPECT_EQ(task.getStep(), ctl::Step::Epipoles);

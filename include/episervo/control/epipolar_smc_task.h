@@ -112,11 +112,6 @@ const char* toString(Step step);
 struct ThirdViewMeasurement {
   geometry::ThirdViewEpipoles e;  ///< e_i (current centre in the initial image), e'_i [px]
   bool valid = false;             ///< false: not measured or refused (step 2 then holds)
-  /// The heading relative to the target is measured directly (estimated source: the rotations of
-  /// the pairs (current, initial) and (initial, target) composed): step 2 uses `phi` instead of the
-  /// three-view identity geometry::headingFromThreeViews().
-  bool has_heading = false;
-  double phi = 0.0;               ///< with has_heading: heading relative to the target view [rad]
 };
 
 /// One measurement of the epipoles, as the task receives it.

@@ -86,7 +86,6 @@ private:
   vision::Correspondences matches_initial_;
   vision::EpipoleEstimate estimate_initial_;
   EstimateRecord third_record_;
-  double initial_heading_ = 0.0;  ///< phi0 from the first frame's rotation [rad]
 };
 
 /// Bits of EstimateRecord::flags (the `flags` column of log.csv).
