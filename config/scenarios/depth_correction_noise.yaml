@@ -25,6 +25,9 @@ sim:
   dt_s: 0.01
   duration_s: 75.0
   seed: 1
-  # The issue's bounds for noisy images: |x| <= 5 cm, |phi| <= 1 deg (and |z| <= 20 cm).
+  # The issue's bounds for noisy images: |x| <= 5 cm, |phi| <= 1 deg, |z| <= 20 cm. Step 2 ends within
+  # the estimation error of e_i against e_cx(0) on either side of the target (seed 1: z = +11 cm), so
+  # "passed the target" here means beyond that bound.
   converged_x_m: 0.05
   converged_phi_deg: 1.0
+  passed_target_m: 0.2

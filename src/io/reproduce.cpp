@@ -410,7 +410,8 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
         "final φ [deg] | step 2 | from t [s] | passed target |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Case& c : cases) {
     if (c.without.empty()) continue;
-    md << "| `" << c.without << "` | " << (c.estimated ? "estimated" : "analytic") << " | ";
+    // The scenario whose own file asks for step 2 is named by itself, the others by the case without it.
+    md << "| `" << (c.depth < 0 ? c.name : c.without) << "` | " << (c.estimated ? "estimated" : "analytic") << " | ";
     if (!okCase(c.name) || !okCase(c.without)) {
       md << "— | run failed | | | | | | |\n";
       continue;

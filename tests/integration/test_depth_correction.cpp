@@ -160,6 +160,7 @@ TEST(DepthEstimated, NoiseOnePixelOverTenSeeds) {
     auto b = std::async(std::launch::async, job, s + 1);
     for (const Outcome& o : {a.get(), b.get()}) {
       EXPECT_STREQ(o.summary.depth_correction, "started");
+      EXPECT_LE(o.max_z, 0.20) << "never more than the depth bound past the target";
       worst_z = std::max(worst_z, std::fabs(o.summary.final_pose.z));
       worst_x = std::max(worst_x, std::fabs(o.summary.final_pose.x));
       worst_phi = std::max(worst_phi, std::fabs(o.summary.final_pose.phi));
