@@ -117,7 +117,7 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
     EXPECT_LE(z_with, x_with * 25.0 / 2.0 + 0.01);
     EXPECT_GE(std::fabs(without.at("final").at("z_m").get<double>()), 1.0);
     EXPECT_LE(z_with, 0.1 * std::fabs(without.at("final").at("z_m").get<double>()));
-    EXPECT_NE(report.find("`depth_correction_off`"), std::string::npos);
+    EXPECT_NE(report.find("| `depth_correction` |"), std::string::npos);
   }
   // Quick mode: the runs used dt = 20 ms.
   const auto j = nlohmann::json::parse(readFile(out / "runs" / "fig2_a" / "summary.json"));

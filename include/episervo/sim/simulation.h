@@ -15,6 +15,9 @@
 ///    on: the task holds (zero command, law `hold`). `epipoles.degenerate_frames_to_stop`
 ///    consecutive degenerate frames (no parallax: the camera centre is back at the target's)
 ///    end the servo (law `stop`, latched): the robot halts instead of chattering on garbage.
+/// With `controller.depth_correction` the measurement also carries the third view, the pair
+/// (initial, current) (analytic: geometry::thirdViewEpipoles from the poses; estimated: the sensor),
+/// and the servo's step 2 is not stopped by degenerate target frames (the target pair has no parallax there).
 
 #include <functional>
 #include <memory>
