@@ -7,6 +7,7 @@
 // and with a 2 s burst of 20 % outliers, and the determinism of the faults.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -250,14 +251,29 @@ TEST(FaultsAnalytic, TheLogAndTheSummaryRecordEachEvent) {
   std::ifstream in(path);
   std::string header, line;
   std::getline(in, header);
-  const std::string tail = ",refusal,faults,fault";
-  ASSERT_GE(header.size(), tail.size());
-  EXPECT_EQ(header.substr(header.size() - tail.size()), tail);
+  // Columns by name: more columns may follow (log.csv only ever appends).
+  const auto split = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::stringstream ss(row);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!row.empty() && row.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  const std::vector<std::string> columns = split(header);
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::size_t refusal_col = at("refusal"), bits_col = at("faults"), name_col = at("fault");
+  ASSERT_LT(name_col, columns.size());
+  EXPECT_EQ(bits_col, refusal_col + 1);
+  EXPECT_EQ(name_col, refusal_col + 2);
   long dropped = 0, nan = 0;
   while (std::getline(in, line)) {
-    const auto last = line.rfind(',');
-    const auto before = line.rfind(',', last - 1);
-    const std::string bits = line.substr(before + 1, last - before - 1), name = line.substr(last + 1);
+    const std::vector<std::string> cells = split(line);
+    ASSERT_EQ(cells.size(), columns.size()) << line;
+    const std::string& bits = cells[bits_col];
+    const std::string& name = cells[name_col];
     if (name == "dropped") {
       ++dropped;
       EXPECT_EQ(bits, "1");

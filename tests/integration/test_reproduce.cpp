@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -96,6 +97,27 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
   for (const auto& c : analytic) {
     const auto j = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
     EXPECT_TRUE(j.at("converged").get<bool>()) << c;
+  }
+  // The depth-correction section: every case with and without step 2, and its own scenario.
+  EXPECT_NE(report.find("## Depth correction"), std::string::npos);
+  for (const auto& group : {analytic, estimated})
+    for (const auto& c : group) {
+      const auto j = nlohmann::json::parse(readFile(out / "runs" / (c + "_depth") / "summary.json"));
+      EXPECT_EQ(j.at("depth_correction").get<std::string>(), "started") << c;
+      const auto k = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
+      EXPECT_EQ(k.at("depth_correction").get<std::string>(), "off") << c;
+    }
+  {
+    const auto with = nlohmann::json::parse(readFile(out / "runs" / "depth_correction" / "summary.json"));
+    const auto without = nlohmann::json::parse(readFile(out / "runs" / "depth_correction_off" / "summary.json"));
+    // Step 2 leaves the lateral error of step 1 seen along the bearing from C0 = (-2, -25): |x| * 25 / 2
+    // (at dt = 20 ms step 1 leaves about 1.4 cm of x, hence about 17 cm of depth, against 2.8 m without).
+    const double z_with = std::fabs(with.at("final").at("z_m").get<double>());
+    const double x_with = std::fabs(with.at("final").at("x_m").get<double>());
+    EXPECT_LE(z_with, x_with * 25.0 / 2.0 + 0.01);
+    EXPECT_GE(std::fabs(without.at("final").at("z_m").get<double>()), 1.0);
+    EXPECT_LE(z_with, 0.1 * std::fabs(without.at("final").at("z_m").get<double>()));
+    EXPECT_NE(report.find("| `depth_correction` |"), std::string::npos);
   }
   // Quick mode: the runs used dt = 20 ms.
   const auto j = nlohmann::json::parse(readFile(out / "runs" / "fig2_a" / "summary.json"));

@@ -19,6 +19,10 @@
 /// Faults (`faults.*`, sim/faults.h) act on the frames; with the analytic source and a frame fault
 /// configured, the analytic measurement is taken in frames at the camera rate too. A dropped frame
 /// leaves the last measurement in place; a NaN measurement and a frozen image (stale) give `hold`.
+///
+/// With `controller.depth_correction` the measurement also carries the third view, the pair
+/// (initial, current) (analytic: geometry::thirdViewEpipoles from the poses; estimated: the sensor),
+/// and the servo's step 2 is not stopped by degenerate target frames (the target pair has no parallax there).
 
 #include <functional>
 #include <memory>
@@ -73,6 +77,9 @@ private:
   /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
   bool measure(long k);
   void measureAnalytic();
+  /// Analytic source: the pair (initial, current) of the depth correction (valid only when enabled).
+  void measureThirdViewAnalytic();
+  void recordThirdView(StepRecord& record) const;
 
   Scenario scenario_;
   control::EpipolarSmcTask task_;
