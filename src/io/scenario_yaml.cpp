@@ -205,6 +205,7 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.min_parallax_ratio", [](auto& s) -> auto& { return s.epipoles.min_parallax_ratio; }, "1", "an estimate is degenerate (refused) when a homography fits within this factor of F's residual, >= 1"),
     key("epipoles.min_parallax_px", [](auto& s) -> auto& { return s.epipoles.min_parallax_px; }, "px", "an estimate is degenerate (refused) when a homography fits within this RMS, >= 0"),
     key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
+    key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
     key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
 
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),

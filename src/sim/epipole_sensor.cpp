@@ -30,6 +30,7 @@ vision::EstimatorOptions optionsOf(const EpipolesConfig& c) {
   o.min_parallax_ratio = c.min_parallax_ratio;
   o.min_parallax_px = c.min_parallax_px;
   o.refit_threshold_px = c.refit_threshold_px;
+  o.max_sampson_rms_px = c.max_sampson_rms_px;
   return o;
 }
 
@@ -42,7 +43,7 @@ void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
   rec.parallax_ratio = st.parallax_ratio;
   rec.flags = (st.too_few_points ? kFlagTooFewPoints : 0u) | (st.wrong_shape ? kFlagWrongShape : 0u) |
               (st.degenerate ? kFlagDegenerate : 0u) | (st.epipole_at_infinity ? kFlagEpipoleAtInfinity : 0u) |
-              (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u);
+              (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u) | (st.high_residual ? kFlagHighResidual : 0u);
   rec.refusal = st.refusalReason();
 }
 }  // namespace
@@ -123,7 +124,7 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
       }
     }
     m.branch = branch_;
-  } else if (st.degenerate && !st.too_few_points) {
+  } else if (st.degenerate && !st.too_few_points && !st.high_residual) {
     // No parallax: if the homography is a rotation, the camera centre is at the target's and
     // the heading is still measured (the terminal rotation needs nothing else).
     double phi = 0.0;

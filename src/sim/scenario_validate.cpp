@@ -125,6 +125,7 @@ void Scenario::validate() const {
   requireNonNegative("epipoles.min_parallax_px", epipoles.min_parallax_px);
   requirePositive("epipoles.rotation_tolerance", epipoles.rotation_tolerance);
   requireNonNegative("epipoles.refit_threshold_px", epipoles.refit_threshold_px);
+  requirePositive("epipoles.max_sampson_rms_px", epipoles.max_sampson_rms_px);
   // Image noise and outliers act on image points: they need the estimated source.
   if (epipoles.source == EpipolesConfig::Source::Analytic) {
     if (camera.noise_px > 0.0)

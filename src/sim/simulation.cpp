@@ -83,7 +83,10 @@ bool Simulation::measure(long k) {
   }
   if (estimated()) {
     sensor_->measure(pose_, measurement_, estimate_, faults_.get());
-    const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & kFlagRotationOnly);
+    // Degenerate and nothing else: a model that does not fit its own points (outliers) says
+    // nothing about the parallax, and a rotation-only frame measured the heading.
+    const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) &&
+                                    !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual));
     // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
     if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
   } else {

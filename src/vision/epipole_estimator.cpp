@@ -210,11 +210,13 @@ void EstimatorOptions::validate() const {
     fail("min_cheirality_fraction", "must be in [0, 1]");
   if (!(cheirality_max_depth > 0.0)) fail("cheirality_max_depth", "must be > 0");
   if (!(refit_threshold_px >= 0.0) || !std::isfinite(refit_threshold_px)) fail("refit_threshold_px", "must be >= 0");
+  if (!(max_sampson_rms_px > 0.0) || !std::isfinite(max_sampson_rms_px)) fail("max_sampson_rms_px", "must be > 0");
 }
 
 const char* EstimatorStats::refusalReason() const {
   if (too_few_points) return "too_few_points";
   if (wrong_shape) return "wrong_shape";
+  if (high_residual) return "high_residual";
   if (degenerate) return "degenerate";
   if (epipole_at_infinity) return "epipole_at_infinity";
   if (branch_ambiguous) return "branch_ambiguous";
@@ -393,6 +395,7 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
   // 5. Degeneracy: does a homography explain the points as well as F?
   sampsonSquared(F, ws.current_in, ws.target_in, ws.d2_f);
   stats.sampson_rms_px = rmsOf(ws.d2_f);
+  stats.high_residual = !(stats.sampson_rms_px <= options_.max_sampson_rms_px);
   //    The test is about the data, not the model: it compares the best homography with the
   //    best unconstrained F (linear, on the same inliers), whatever the method (an essential
   //    matrix has fewer degrees of freedom and would look worse than it is).

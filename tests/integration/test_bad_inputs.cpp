@@ -203,6 +203,7 @@ const FileCase kScenarioFiles[] = {
   {"faults_outlier_burst_ratio_one.yaml", 5, "faults.outlier_burst_ratio", "expected a number in [0, 1), got 1"},
   {"confidence_one.yaml",               3, "epipoles.confidence",     "expected a number in (0, 1), got 1"},
   {"refit_threshold_negative.yaml",     3, "epipoles.refit_threshold_px", "expected a number >= 0, got -1"},
+  {"max_sampson_rms_negative.yaml",     3, "epipoles.max_sampson_rms_px", "expected a number > 0, got -1"},
   // image size and pixel size
   {"image_size_zero.yaml",              3, "camera.image_size_px",    "expected [width, height] both > 0, got [640, 0]"},
   {"image_width_negative.yaml",         3, "camera.image_size_px",    "expected [width, height] both > 0, got [-640, 480]"},

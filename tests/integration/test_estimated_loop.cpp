@@ -30,6 +30,7 @@ struct Outcome {
   long refused_rows = 0;         // rows whose frame was refused
   long refused_but_moving = 0;   // ... where the robot was nevertheless commanded to move
   bool nonfinite = false;
+  bool stopped = false;          // the law `stop` was reached
 };
 
 Outcome run(const std::string& scenario, const std::vector<std::string>& overrides) {
@@ -42,6 +43,7 @@ Outcome run(const std::string& scenario, const std::vector<std::string>& overrid
     o.max_v = std::max(o.max_v, std::fabs(r.applied.v));
     o.max_w = std::max(o.max_w, std::fabs(r.applied.w));
     if (!std::isfinite(r.commanded.v) || !std::isfinite(r.commanded.w)) o.nonfinite = true;
+    if (r.law == episervo::control::Law::Stop) o.stopped = true;
     if (!r.measurement_valid) {
       ++o.refused_rows;
       if (r.applied.v != 0.0 || r.applied.w != 0.0) ++o.refused_but_moving;
@@ -121,9 +123,28 @@ TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
 }
 
 TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {
-  // FM_8POINT on 20 % outliers: large residuals; whatever is refused must give a zero command.
-  const Outcome o = run("fig6_noise", {"camera.outlier_ratio=0.2", "sim.duration_s=20"});
-  expectSafe(o, "fm_8point with outliers");
+  // FM_8POINT on 20 % outliers fits the garbage: inlier RMS Sampson distance of tens of px,
+  // refused by the residual gate (epipoles.max_sampson_rms_px, 8 px; sigma = 1 px gives < 2 px).
+  // (a) From the start: the first estimate is refused, so the scenario is refused (exit 2 in the CLI).
+  {
+    const sim::Scenario sc = io::loadScenario(scenarioPath("fig6_noise"), {"camera.outlier_ratio=0.2"});
+    const episervo::vision::Scene scene = io::loadScene(sc.scene);
+    try {
+      sim::Simulation s(sc, &scene);
+      ADD_FAILURE() << "expected the initial estimate to be refused";
+    } catch (const episervo::ConfigError& e) {
+      EXPECT_EQ(e.key(), "scene");
+      EXPECT_NE(std::string(e.what()).find("high_residual"), std::string::npos) << e.what();
+    }
+  }
+  // (b) A 2 s burst in the run (200 rows at dt = 10 ms): every burst frame refused, zero command
+  // while refused, and the servo resumes after it (the gate does not count as degenerate: no stop).
+  const Outcome o = run("fig6_noise", {"sim.duration_s=20", "faults.outlier_burst_start_s=5",
+                                       "faults.outlier_burst_duration_s=2", "faults.outlier_burst_ratio=0.2"});
+  expectSafe(o, "fm_8point with an outlier burst");
+  EXPECT_GE(o.refused_rows, 195) << "the burst's frames must be refused";
+  EXPECT_LE(o.refused_rows, 260) << "and little else";
+  EXPECT_FALSE(o.stopped) << "outliers are not a lack of parallax";
 }
 
 TEST(EstimatedSafety, PlanarSceneIsRefusedAtTheStart) {

@@ -366,4 +366,24 @@ TEST_P(FaultsFig2, ConvergesThroughA2SecondBurstOf20PercentOutliers) {
   }
 }
 
+TEST_P(FaultsFig2, TheEightPointMethodHoldsThroughTheBurstAndConverges) {
+  // The default, non-robust FM_8POINT fits the burst's garbage: inlier RMS Sampson distance of
+  // 16-36 px against < 1e-10 px without it. The residual gate (epipoles.max_sampson_rms_px, 8 px)
+  // refuses every burst frame (hold, zero command), and the servo resumes after it.
+  const Trace r = run(GetParam(), {"faults.outlier_burst_start_s=50", "faults.outlier_burst_duration_s=2",
+                                 "faults.outlier_burst_ratio=0.2"},
+                    true);
+  expectConverged(r, std::string(GetParam()) + ", fm_8point, 20 % outliers for 2 s");
+  int burst_frames = 0;
+  for (const Row& row : r.rows) {
+    if (!(row.faults & sim::kFaultOutlierBurst)) continue;
+    ++burst_frames;
+    EXPECT_TRUE(row.flags & sim::kFlagHighResidual) << row.t;
+    EXPECT_EQ(row.refusal, "high_residual") << row.t;
+    EXPECT_EQ(row.law, Law::Hold) << row.t;
+  }
+  EXPECT_EQ(burst_frames, 60);
+  EXPECT_NE(r.rows.back().law, Law::Stop);
+}
+
 INSTANTIATE_TEST_SUITE_P(Poses, FaultsFig2, ::testing::Values("fig2_a", "fig2_b", "fig2_c"));

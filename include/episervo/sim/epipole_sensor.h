@@ -105,6 +105,7 @@ enum EstimateFlag : std::uint32_t {
   kFlagLmedsFallback = 1u << 5,  ///< information only: FM_RANSAC ran LMedS (< 15 points)
   kFlagRotationOnly = 1u << 6,   ///< degenerate with a rotation-only homography: heading measured (no parallax left)
   kFlagFrozenImage = 1u << 7,    ///< the image is the previous one although the robot moved: stale, refused (sim/faults.h)
+  kFlagHighResidual = 1u << 8,   ///< the inliers' RMS Sampson distance exceeds epipoles.max_sampson_rms_px: refused
 };
 
 }  // namespace sim

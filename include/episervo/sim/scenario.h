@@ -63,6 +63,7 @@ struct EpipolesConfig {
   double min_parallax_ratio = 2.5;             ///< degenerate if homography RMS < this x F RMS (no parallax above noise), >= 1
   double min_parallax_px = 0.5;                ///< degenerate if homography RMS < this [px], >= 0
   double rotation_tolerance = 0.1;             ///< a degenerate frame whose homography is this close to a rotation measures the heading, > 0
+  double max_sampson_rms_px = 8.0;             ///< refuse an estimate whose inliers' RMS Sampson distance exceeds this [px] (high_residual), > 0
   double refit_threshold_px = 0.0;             ///< robust estimators: re-classify all points within this Sampson distance and re-fit [px]; 0 = off, >= 0
 };
 

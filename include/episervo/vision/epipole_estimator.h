@@ -91,6 +91,12 @@ struct EstimatorOptions {
   /// Epipole at infinity: the epipole's direction K^-1 e makes an angle below this with the
   /// image plane (|ecx| > alpha_x / tan(angle)) [rad], in [0, pi/2).
   double infinity_angle_rad = 1e-3;
+  /// Residual gate: refuse when the RMS Sampson distance of the inliers to the final F exceeds
+  /// this [px] (the model does not explain its own points: outliers taken as inliers by a
+  /// non-robust method, a burst of mismatches). Pixel noise sigma gives about 1.3 sigma (1.9 px
+  /// at most over the 10-seed noise experiment, sigma = 1 px); 20 % outliers with the 8-point
+  /// method give 16-36 px. > 0.
+  double max_sampson_rms_px = 8.0;
   /// Branch: at least this fraction of the inliers must triangulate in front of both cameras
   /// for the chosen pose, in [0, 1].
   double min_cheirality_fraction = 0.5;
@@ -152,11 +158,12 @@ struct EstimatorStats {
                                      ///< tiny baseline, planar scene
   bool epipole_at_infinity = false;  ///< refusing: an epipole is (numerically) at infinity
   bool branch_ambiguous = false;     ///< refusing: too few inliers pass the cheirality test
+  bool high_residual = false;        ///< refusing: RMS Sampson distance of the inliers > max_sampson_rms_px
   bool lmeds_fallback = false;       ///< information: FmRansac with < 15 points, OpenCV ran LMedS instead
 
   /// No refusing flag is set: F, the epipoles and the branch may be used.
   bool accepted() const {
-    return !(too_few_points || wrong_shape || degenerate || epipole_at_infinity || branch_ambiguous);
+    return !(too_few_points || wrong_shape || high_residual || degenerate || epipole_at_infinity || branch_ambiguous);
   }
   /// The name of the first refusing flag ("" when accepted), for logs.
   const char* refusalReason() const;

@@ -23,6 +23,7 @@ epipoles:
   min_parallax_px: 0.25
   rotation_tolerance: 0.07
   refit_threshold_px: 2.5
+  max_sampson_rms_px: 6
 controller:
   focal_mm: 6.3
   d_m: 10

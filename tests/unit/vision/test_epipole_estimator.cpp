@@ -69,6 +69,7 @@ TEST(EstimatorOptions, ValidateRejectsBadValues) {
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.min_parallax_ratio = 0.5; })), std::invalid_argument);
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.min_parallax_px = -1.0; })), std::invalid_argument);
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.infinity_angle_rad = 2.0; })), std::invalid_argument);
+  EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.max_sampson_rms_px = 0.0; })), std::invalid_argument);
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.min_cheirality_fraction = 1.5; })),
                std::invalid_argument);
   EXPECT_STREQ(ev::toString(EstimatorMethod::UsacMagsac), "usac_magsac");
@@ -462,6 +463,46 @@ TEST(EpipoleEstimator, RobustMethodsWithTwentyPercentOutliers) {
         << ev::toString(method);
   }
   EXPECT_LE(good_8pt, 5);
+}
+
+// (h) The residual gate (max_sampson_rms_px, default 8 px). The RMS Sampson distance of a
+// correct F to points with noise sigma on both images is about sqrt(2) sigma times
+// sqrt((n - 7) / n) (7 degrees of freedom fitted): with sigma = 1 px, below 2.5 px in every
+// trial. A non-robust 8-point fit to 20 % uniform outliers leaves residuals of the order of the
+// image size (tens of px): refused as high_residual, not as degenerate geometry. A robust method's
+// inliers are within its threshold: never gated.
+TEST(EpipoleEstimator, ResidualGateRefusesNonRobustFitsOfOutliers) {
+  const ev::CameraModel camera = paperCamera();
+  ev::EpipoleEstimator eight(optionsFor(EstimatorMethod::Fm8Point));
+  ev::EpipoleEstimator robust(optionsFor(EstimatorMethod::UsacAccurate, 2.0));
+  Random rng(1618, 0);
+  double worst_clean = 0.0, least_outliers = 1e9;
+  for (int trial = 0; trial < 40; ++trial) {
+    const ev::Scene scene = randomScene(90, rng);
+    const eg::Pose2 pose = randomPoseBehind(rng, -20.0, -6.0);
+    ev::Correspondences clean;
+    makeCorrespondences(scene, pose, camera, clean);
+    ev::Correspondences dirty = clean;
+    ev::corruptCurrentPoints(clean, {1.0, 0.0}, camera, rng);
+    ev::corruptCurrentPoints(dirty, {1.0, 0.2}, camera, rng);
+    ev::EpipoleEstimate e;
+    const ev::EstimatorStats sc = eight.estimate(clean, camera, e);
+    EXPECT_FALSE(sc.high_residual) << "trial " << trial << ": rms " << sc.sampson_rms_px;
+    worst_clean = std::max(worst_clean, sc.sampson_rms_px);
+    const ev::EstimatorStats sd = eight.estimate(dirty, camera, e);
+    EXPECT_TRUE(sd.high_residual) << "trial " << trial << ": rms " << sd.sampson_rms_px;
+    EXPECT_FALSE(sd.accepted());
+    if (!sd.too_few_points && !sd.wrong_shape) {
+      EXPECT_STREQ(sd.refusalReason(), "high_residual");
+    }
+    least_outliers = std::min(least_outliers, sd.sampson_rms_px);
+    const ev::EstimatorStats sr = robust.estimate(dirty, camera, e);
+    EXPECT_FALSE(sr.high_residual) << "trial " << trial << ": rms " << sr.sampson_rms_px;
+  }
+  RecordProperty("worst_clean_rms_px", fmt(worst_clean));
+  RecordProperty("least_outlier_rms_px", fmt(least_outliers));
+  EXPECT_LE(worst_clean, 2.5);
+  EXPECT_GE(least_outliers, 8.0);
 }
 
 // The same input gives the same output (OpenCV's RANSAC/USAC use fixed internal seeds), and
