@@ -1,3 +1,7 @@
+# ctest label of every test in this directory and below (ctest -L integration; src/scripts/ci-sanitize.sh).
+# tests/integration: the closed loop and the episervo binary (CLI, sweeps, plots, bad inputs, fuzz regressions)
+set_property(DIRECTORY PROPERTY LABELS integration)
+
 episervo_add_gtest(episervo_closed_loop_tests
   SOURCES test_closed_loop.cpp
   LIBS episervo_core)

@@ -1,3 +1,7 @@
+# ctest label of every test in this directory and below (ctest -L render; src/scripts/ci-sanitize.sh).
+# tests/render: OSMesa rendering, images and video
+set_property(DIRECTORY PROPERTY LABELS render)
+
 # Render tests: the OSMesa renderer, textures, 2-D composites.
 episervo_add_gtest(episervo_render_tests
   SOURCES test_renderer.cpp test_texture.cpp test_osmesa_renderer.cpp test_composite.cpp

@@ -1,3 +1,7 @@
+# ctest label of every test in this directory and below (ctest -L unit; src/scripts/ci-sanitize.sh).
+# tests/unit: the library's unit tests (core, vision, io, alloc)
+set_property(DIRECTORY PROPERTY LABELS unit)
+
 episervo_add_gtest(episervo_core_tests
   SOURCES test_geometry.cpp test_unicycle.cpp test_control.cpp
   LIBS episervo_core)

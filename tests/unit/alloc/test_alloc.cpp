@@ -6,6 +6,23 @@
 // allocations by ViSP (vpArray2D uses malloc/realloc) are counted too. Counting is per thread and
 // only inside a Counting scope; the first counted allocation's stack is recorded and printed
 // when a test fails, so the failure says where the allocation happened.
+//
+// Under AddressSanitizer (src/scripts/ci-sanitize.sh) the sanitizer runtime owns malloc and
+// operator new, and replacing them aborts at start-up; the same counters are then fed by the
+// runtime's allocation hook (__sanitizer_install_malloc_and_free_hooks), which sees every
+// allocation (operator new, malloc, calloc, realloc, aligned) but cannot tell new from malloc:
+// all are counted as `mallocs`.
+#if defined(__SANITIZE_ADDRESS__)
+#define EPISERVO_ALLOC_HOOKS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EPISERVO_ALLOC_HOOKS 1
+#endif
+#endif
+#ifndef EPISERVO_ALLOC_HOOKS
+#define EPISERVO_ALLOC_HOOKS 0
+#endif
+
 #include <cxxabi.h>
 #include <dlfcn.h>
 #include <execinfo.h>
@@ -26,6 +43,7 @@
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
 
+#if !EPISERVO_ALLOC_HOOKS
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -33,6 +51,7 @@ void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 void __libc_free(void*);
 }
+#endif
 
 namespace {
 
@@ -106,6 +125,7 @@ inline void noteAllocation(bool is_new) {
   t_in_hook = false;
 }
 
+#if !EPISERVO_ALLOC_HOOKS
 void* newImpl(std::size_t n) {
   noteAllocation(true);
   void* p = __libc_malloc(n ? n : 1);
@@ -119,6 +139,8 @@ void* newAligned(std::size_t n, std::align_val_t a) {
   if (!p) throw std::bad_alloc();
   return p;
 }
+
+#endif
 
 /// Counts the allocations of this thread while alive.
 class Counting {
@@ -184,6 +206,17 @@ const bool kBacktraceReady = [] {
 
 }  // namespace
 
+#if EPISERVO_ALLOC_HOOKS
+// ---- the sanitizer's hooks ----------------------------------------------------------------
+// From compiler-rt's <sanitizer/allocator_interface.h>, which gcc does not ship (libasan exports it).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void sanitizerMallocHook(const volatile void*, std::size_t) { noteAllocation(false); }
+void sanitizerFreeHook(const volatile void*) {}
+const bool kHooksInstalled = __sanitizer_install_malloc_and_free_hooks(sanitizerMallocHook, sanitizerFreeHook) != 0;
+}  // namespace
+#else
 // ---- the replacements -------------------------------------------------------------------
 void* operator new(std::size_t n) { return newImpl(n); }
 void* operator new[](std::size_t n) { return newImpl(n); }
@@ -247,6 +280,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   return 0;
 }
 }
+#endif  // EPISERVO_ALLOC_HOOKS
 
 // ---- the tests --------------------------------------------------------------------------
 namespace {
@@ -262,6 +296,9 @@ void* volatile g_sink = nullptr;  // stores to it keep the compiler from eliding
 // The counters must see what they are meant to see, or a zero below would prove nothing.
 TEST(AllocationCounter, SeesNewAndMalloc) {
   ASSERT_TRUE(kBacktraceReady);
+#if EPISERVO_ALLOC_HOOKS
+  ASSERT_TRUE(kHooksInstalled);
+#endif
   Counters c;
   {
     Counting counting;
@@ -275,8 +312,12 @@ TEST(AllocationCounter, SeesNewAndMalloc) {
     std::free(q);
     c = counting.counters();
   }
+#if EPISERVO_ALLOC_HOOKS
+  EXPECT_EQ(c.total(), 3);  // the hook sees all three, as one kind
+#else
   EXPECT_EQ(c.news, 2);
   EXPECT_EQ(c.mallocs, 1);
+#endif
   EXPECT_NE(firstAllocationStack().find("operator new"), std::string::npos) << firstAllocationStack();
 }
 
