@@ -63,9 +63,12 @@ std::string joinPath(const std::string& parent, const std::string& name) {
 /// its anchor and every `*alias`, so the tree it builds can be a graph; the copy made here
 /// refuses a node that contains itself (`a: &x [*x]`, which would recurse without end) and
 /// stops at kMaxNodes nodes (nested aliases can expand exponentially: "billion laughs").
+/// The largest real documents hold a few thousand values (scenes/cloud.yaml: about 650); at
+/// 1 000 000 nodes the 256-byte billion-laughs input took 6 s of CPU to refuse under ASan
+/// (the fuzzers' 10 s timeout, tests/fuzz/regressions/scenario/alias-billion-laughs).
 class Converter {
 public:
-  static constexpr std::size_t kMaxNodes = 1000000;
+  static constexpr std::size_t kMaxNodes = 100000;
 
   explicit Converter(const std::string& file) : file_(file) {}
 

@@ -172,7 +172,7 @@ const FileCase kScenarioFiles[] = {
   {"two_documents.yaml",                4, "",                        "expected one YAML document, got 2"},
   {"not_a_map.yaml",                    2, "",                        "expected a map of scenario keys, got a list of 2 items"},
   {"alias_recursive.yaml",              3, "robot.initial_pose[2]",   "an alias refers to a node that contains it (`robot.initial_pose`)"},
-  {"alias_billion_laughs.yaml",         2, "f[7][8][8][8][8][9]",     "expected at most 1000000 values in the document"},
+  {"alias_billion_laughs.yaml",         2, "e[7][8][8][8][9]",        "expected at most 100000 values in the document"},
   // zero or negative where positive is needed
   {"T_zero.yaml",                       3, "controller.T_s",          "expected a number > 0, got 0"},
   {"controller_d_zero.yaml",            3, "controller.d_m",          "expected a number > 0, got 0"},

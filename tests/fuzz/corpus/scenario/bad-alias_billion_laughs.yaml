@@ -1,4 +1,4 @@
-# nested aliases that expand to 10^7 values ("billion laughs"): refused at 10^6
+# nested aliases that expand to 10^7 values ("billion laughs"): refused at 10^5
 a: &a [1,1,1,1,1,1,1,1,1,1]
 b: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a,*a]
 c: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b,*b]
