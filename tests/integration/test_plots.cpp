@@ -16,29 +16,15 @@
 #include <vector>
 
 #include "episervo/io/plots.h"
+#include "run_episervo.h"
 
 namespace fs = std::filesystem;
 namespace io = episervo::io;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout + stderr
-};
-
-Result runEpiservo(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(EPISERVO_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) r.output.append(buf, n);
-  const int st = pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using episervo::test::Result;
+using episervo::test::runEpiservo;
 
 std::string readAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

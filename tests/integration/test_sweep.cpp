@@ -21,29 +21,14 @@
 #include <nlohmann/json.hpp>
 
 #include "episervo/io/sweep.h"
+#include "run_episervo.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout + stderr
-};
-
-/// Runs `[env] episervo ARGS` through the shell.
-Result runEpiservo(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(EPISERVO_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) r.output.append(buf, n);
-  const int st = pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using episervo::test::Result;
+using episervo::test::runEpiservo;
 
 /// `episervo sweep FILE --out OUT [--jobs J] [--shard S]` in this process, without progress output.
 Result sweepIn(const std::string& file, const std::string& out, unsigned jobs = 0, const std::string& shard = "",
