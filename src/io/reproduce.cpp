@@ -17,7 +17,6 @@
 
 #include "episervo/io/plots.h"
 #include "episervo/io/run_command.h"
-#include "episervo/io/scenario_yaml.h"
 #include "episervo/sim/run_summary.h"
 #include "episervo/sim/scenario.h"
 
@@ -149,17 +148,11 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
       ro.progress = false;
       std::ostringstream o, e;
       const auto t0 = std::chrono::steady_clock::now();
-      r.status = runScenario(ro, o, e, &r.summary);
+      r.status = runScenario(ro, o, e, &r.summary, &r.scenario);
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (r.status == kExitOk) {
-        try {
-          r.scenario = loadScenario(ro.scenario_path, ro.overrides);
-          r.ran = true;
-        } catch (const std::exception& ex) {
-          e << "episervo: " << ex.what() << "\n";
-          r.status = kExitBadInput;
-        }
-        if (r.ran && plots && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
+        r.ran = true;
+        if (plots && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
           e << "episervo: reproduce: " << c.name << ": the run's plots were not written\n";
           r.status = kExitFailure;
         }

@@ -52,21 +52,27 @@ private:
 
 }  // namespace
 
-int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err, sim::RunSummary* summary_out) {
+int withExitStatus(std::ostream& err, const std::function<int()>& body) {
   try {
+    return body();
+  } catch (const InputError& e) {
+    err << "episervo: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ConfigError& e) {
+    err << "episervo: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "episervo: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err, sim::RunSummary* summary_out,
+                sim::Scenario* scenario_out) {
+  return withExitStatus(err, [&]() -> int {
     KeyOrigins origins;
     const sim::Scenario scenario = loadScenario(options.scenario_path, options.overrides, origins);
-    const bool estimated = scenario.epipoles.source == sim::EpipolesConfig::Source::Estimated;
-    vision::Scene scene;
-    if (!scenario.scene.empty()) {
-      scene = loadScene(scenario.scene);
-      if (estimated) validateSceneForEstimation(scene, scenario.scene);
-    } else if (estimated) {
-      const auto it = origins.find("epipoles.source");
-      throw InputError(it != origins.end() ? it->second.file : options.scenario_path,
-                       it != origins.end() ? it->second.line : 0, "scene",
-                       "epipoles.source: estimated needs a scene file (key `scene`)");
-    }
+    const vision::Scene scene = loadScenarioScene(scenario, origins, options.scenario_path);
     const std::string out_dir =
         options.out_dir.empty() ? (std::filesystem::path("out") / scenario.name).string() : options.out_dir;
     AtomicOutputDir dir(out_dir);
@@ -110,17 +116,9 @@ int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err,
         << summary.final_pose.phi * 180.0 / M_PI << " deg), " << summary.steps << " steps in " << wall
         << " s -> " << dir.finalPath() << "\n";
     if (summary_out) *summary_out = summary;
+    if (scenario_out) *scenario_out = scenario;
     return kExitOk;
-  } catch (const InputError& e) {
-    err << "episervo: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ConfigError& e) {
-    err << "episervo: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    err << "episervo: error: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }
 
 }  // namespace io

@@ -213,6 +213,20 @@ private:
 
 vision::Scene loadScene(const std::string& path) { return SceneReader(path).read(); }
 
+vision::Scene loadScenarioScene(const sim::Scenario& scenario, const KeyOrigins& origins,
+                                const std::string& scenario_path) {
+  const bool estimated = scenario.epipoles.source == sim::EpipolesConfig::Source::Estimated;
+  if (scenario.scene.empty()) {
+    if (!estimated) return vision::Scene{};
+    const auto it = origins.find("epipoles.source");
+    throw InputError(it != origins.end() ? it->second.file : scenario_path, it != origins.end() ? it->second.line : 0,
+                     "scene", "epipoles.source: estimated needs a scene file (key `scene`)");
+  }
+  vision::Scene scene = loadScene(scenario.scene);
+  if (estimated) validateSceneForEstimation(scene, scenario.scene);
+  return scene;
+}
+
 void validateSceneForEstimation(const vision::Scene& scene, const std::string& path) {
   const auto fail_here = [&](const std::string& message) {
     int line = 0;

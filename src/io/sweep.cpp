@@ -444,15 +444,7 @@ SweepTrialResult runTrial(const SweepDefinition& sweep, const SweepTrial& trial,
   vision::Scene scene;
   try {
     scenario = loadScenario(sweep.base, trial.overrides, origins);
-    const bool estimated = scenario.epipoles.source == sim::EpipolesConfig::Source::Estimated;
-    if (!scenario.scene.empty()) {
-      scene = loadScene(scenario.scene);
-      if (estimated) validateSceneForEstimation(scene, scenario.scene);
-    } else if (estimated) {
-      const auto it = origins.find("epipoles.source");
-      throw InputError(it != origins.end() ? it->second.file : sweep.base, it != origins.end() ? it->second.line : 0,
-                       "scene", "epipoles.source: estimated needs a scene file (key `scene`)");
-    }
+    scene = loadScenarioScene(scenario, origins, sweep.base);
   } catch (const InputError& e) {
     throw attribute(sweep, trial, e);
   }

@@ -484,22 +484,6 @@ std::string trialDirName(std::uint64_t id) {
   return buf;
 }
 
-template <class F>
-int withExitStatus(std::ostream& err, F&& body) {
-  try {
-    return body();
-  } catch (const InputError& e) {
-    err << "episervo: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ConfigError& e) {
-    err << "episervo: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    err << "episervo: error: " << e.what() << "\n";
-    return kExitFailure;
-  }
-}
-
 std::string percentText(std::uint64_t part, std::uint64_t whole) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f%%", whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0);

@@ -24,6 +24,7 @@
 
 #include <string>
 
+#include "episervo/io/scenario_yaml.h"
 #include "episervo/io/yaml_strict.h"
 #include "episervo/vision/scene.h"
 
@@ -45,6 +46,13 @@ vision::Scene loadScene(const std::string& path);
 /// `landmarks` key is looked up when the file can be read).
 /// \throws InputError with key `landmarks`.
 void validateSceneForEstimation(const vision::Scene& scene, const std::string& path);
+
+/// The scene \p scenario names (`scene` key; an empty Scene when there is none), loaded and,
+/// with estimated epipoles, validated for estimation (validateSceneForEstimation).
+/// \throws InputError as loadScene() does, and, with estimated epipoles and no `scene`, at the
+///         file and line where `epipoles.source` was set (\p origins; \p scenario_path if unknown).
+vision::Scene loadScenarioScene(const sim::Scenario& scenario, const KeyOrigins& origins,
+                                const std::string& scenario_path);
 
 }  // namespace io
 }  // namespace episervo
