@@ -25,6 +25,8 @@
 #include <thread>
 #include <vector>
 
+#include "read_file.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,12 +34,7 @@ using Clock = std::chrono::steady_clock;
 
 const std::string kScenario = std::string(EPISERVO_SOURCE_DIR) + "/tests/data/good/scenario_minimal.yaml";
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using episervo::test::readFile;
 
 /// Starts `episervo ARGS...` with stdout and stderr into \p log; returns its pid.
 pid_t start(const std::vector<std::string>& args, const fs::path& log) {

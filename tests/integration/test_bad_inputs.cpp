@@ -27,6 +27,8 @@
 #include <thread>
 #include <vector>
 
+#include "read_file.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -41,12 +43,7 @@ struct RunResult {
   std::string err;
 };
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using episervo::test::readFile;
 
 /// Runs the episervo binary with \p args (no shell), stdout and stderr into files of \p dir.
 /// A watchdog kills it after 120 s (a loader that hangs must fail the test, not the CI).

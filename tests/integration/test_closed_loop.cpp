@@ -7,6 +7,7 @@
 #include <string>
 
 #include "episervo/sim/simulation.h"
+#include "loop_envelope.h"
 
 namespace sim = episervo::sim;
 
@@ -20,11 +21,8 @@ struct Case {
   bool crosses;          // e_cx must change sign (Fig. 2: sign(e_cx) = sign(e_tx) at the start)
 };
 
-struct Outcome {
+struct Outcome : episervo::test::LoopEnvelope {
   sim::RunSummary summary;
-  double max_z = -1e9;
-  double max_v = 0.0, max_w = 0.0;
-  bool nonfinite = false;
 };
 
 Outcome runCase(const Case& c, double dt) {
@@ -41,10 +39,7 @@ Outcome runCase(const Case& c, double dt) {
   sim::Simulation s(sc);
   Outcome o;
   o.summary = s.run([&](const sim::StepRecord& r) {
-    o.max_z = std::max(o.max_z, r.pose.z);
-    o.max_v = std::max(o.max_v, std::fabs(r.applied.v));
-    o.max_w = std::max(o.max_w, std::fabs(r.applied.w));
-    if (!std::isfinite(r.commanded.v) || !std::isfinite(r.commanded.w)) o.nonfinite = true;
+    o.add(r);
   });
   return o;
 }

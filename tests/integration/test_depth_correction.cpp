@@ -16,6 +16,7 @@
 #include "episervo/io/scenario_yaml.h"
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/simulation.h"
+#include "loop_envelope.h"
 
 namespace sim = episervo::sim;
 namespace io = episervo::io;
@@ -24,21 +25,16 @@ namespace ctl = episervo::control;
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-struct Outcome {
+struct Outcome : episervo::test::LoopEnvelope {
   sim::RunSummary summary;
   std::vector<sim::StepRecord> rows;
-  double max_z = -1e9, max_v = 0.0, max_w = 0.0;
-  bool nonfinite = false;
 };
 
 Outcome runScenario(const sim::Scenario& sc, const episervo::vision::Scene* scene = nullptr, bool keep_rows = false) {
   sim::Simulation s(sc, scene);
   Outcome o;
   o.summary = s.run([&](const sim::StepRecord& r) {
-    o.max_z = std::max(o.max_z, r.pose.z);
-    o.max_v = std::max(o.max_v, std::fabs(r.applied.v));
-    o.max_w = std::max(o.max_w, std::fabs(r.applied.w));
-    if (!std::isfinite(r.commanded.v) || !std::isfinite(r.commanded.w)) o.nonfinite = true;
+    o.add(r);
     if (keep_rows) o.rows.push_back(r);
   });
   return o;

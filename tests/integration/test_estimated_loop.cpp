@@ -12,6 +12,7 @@
 #include "episervo/io/scenario_yaml.h"
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/simulation.h"
+#include "loop_envelope.h"
 
 namespace sim = episervo::sim;
 namespace io = episervo::io;
@@ -23,13 +24,10 @@ std::string scenarioPath(const std::string& name) {
   return std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml";
 }
 
-struct Outcome {
+struct Outcome : episervo::test::LoopEnvelope {
   sim::RunSummary summary;
-  double max_z = -1e9;
-  double max_v = 0.0, max_w = 0.0;
   long refused_rows = 0;         // rows whose frame was refused
   long refused_but_moving = 0;   // ... where the robot was nevertheless commanded to move
-  bool nonfinite = false;
   bool stopped = false;          // the law `stop` was reached
 };
 
@@ -39,10 +37,7 @@ Outcome run(const std::string& scenario, const std::vector<std::string>& overrid
   sim::Simulation s(sc, &scene);
   Outcome o;
   o.summary = s.run([&](const sim::StepRecord& r) {
-    o.max_z = std::max(o.max_z, r.pose.z);
-    o.max_v = std::max(o.max_v, std::fabs(r.applied.v));
-    o.max_w = std::max(o.max_w, std::fabs(r.applied.w));
-    if (!std::isfinite(r.commanded.v) || !std::isfinite(r.commanded.w)) o.nonfinite = true;
+    o.add(r);
     if (r.law == episervo::control::Law::Stop) o.stopped = true;
     if (!r.measurement_valid) {
       ++o.refused_rows;

@@ -17,6 +17,7 @@
 
 #include "episervo/io/plots.h"
 #include "run_episervo.h"
+#include "read_file.h"
 
 namespace fs = std::filesystem;
 namespace io = episervo::io;
@@ -26,12 +27,7 @@ namespace {
 using episervo::test::Result;
 using episervo::test::runEpiservo;
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using episervo::test::readFile;
 
 std::string scenario(const char* name) {
   return (fs::path(EPISERVO_SOURCE_DIR) / "config" / "scenarios" / name).string();
@@ -42,10 +38,10 @@ const std::vector<std::string> kFigures = {"path", "epipoles", "states", "inputs
 void expectFigure(const fs::path& png, const fs::path& svg) {
   ASSERT_TRUE(fs::exists(png)) << png;
   ASSERT_TRUE(fs::exists(svg)) << svg;
-  const std::string p = readAll(png);
+  const std::string p = readFile(png);
   EXPECT_EQ(p.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
   EXPECT_GT(p.size(), 8000u) << png;
-  const std::string s = readAll(svg);
+  const std::string s = readFile(svg);
   EXPECT_NE(s.find("<svg"), std::string::npos) << svg;
   EXPECT_GT(s.size(), 8000u) << svg;
 }
@@ -95,10 +91,10 @@ TEST_F(Plots, RunWithPlotsFlagWritesTheEightFigures) {
     EXPECT_TRUE(fs::exists(root_ / "c" / f)) << f;
   EXPECT_FALSE(fs::exists(root_ / "c" / "plots" / "gnuplot.log"));
   // fig2_c crosses the singularity: a bounded-law interval within the first seconds
-  const std::string intervals = readAll(root_ / "c" / "plots" / "law_intervals.dat");
+  const std::string intervals = readFile(root_ / "c" / "plots" / "law_intervals.dat");
   EXPECT_NE(intervals.find(" bounded"), std::string::npos) << intervals;
   // --plots is recorded as output.plots in the resolved configuration
-  EXPECT_NE(readAll(root_ / "c" / "config.resolved.yaml").find("plots: true"), std::string::npos);
+  EXPECT_NE(readFile(root_ / "c" / "config.resolved.yaml").find("plots: true"), std::string::npos);
 }
 
 TEST_F(Plots, NoPlotsUnlessAsked) {
@@ -140,7 +136,7 @@ TEST_F(Plots, ComparisonOfTwoRuns) {
   expectFigure(prefix.string() + "_epipoles.png", prefix.string() + "_epipoles.svg");
   EXPECT_FALSE(fs::exists(prefix.string() + "_gnuplot.log"));
   // the labels reach the figure
-  EXPECT_NE(readAll(prefix.string() + "_paths.svg").find("-3, -8, -30"), std::string::npos);
+  EXPECT_NE(readFile(prefix.string() + "_paths.svg").find("-3, -8, -30"), std::string::npos);
   // labels: none (scenario names) or one per run
   io::PlotOptions thin;
   thin.max_points = 1000;

@@ -16,6 +16,7 @@
 
 #include "episervo/io/plots.h"
 #include "run_episervo.h"
+#include "read_file.h"
 
 namespace fs = std::filesystem;
 
@@ -24,12 +25,7 @@ namespace {
 using episervo::test::Result;
 using episervo::test::runEpiservo;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using episervo::test::readFile;
 
 bool isPng(const fs::path& p) {
   const std::string s = readFile(p);

@@ -22,6 +22,7 @@
 
 #include "episervo/io/sweep.h"
 #include "run_episervo.h"
+#include "read_file.h"
 
 namespace fs = std::filesystem;
 
@@ -73,12 +74,7 @@ private:
   std::vector<std::pair<std::string, std::string>> vars_;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using episervo::test::readFile;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -89,7 +85,7 @@ std::vector<std::string> lines(const std::string& text) {
 
 /// trials.csv as rows of named cells (no quoted commas in the columns read here).
 std::vector<std::map<std::string, std::string>> readTrials(const fs::path& p) {
-  const auto ls = lines(slurp(p));
+  const auto ls = lines(readFile(p));
   std::vector<std::map<std::string, std::string>> rows;
   if (ls.empty()) return rows;
   const auto split = [](const std::string& l) {
@@ -163,7 +159,7 @@ void expectSameResults(const fs::path& a, const fs::path& b) {
   for (const char* f : {"trials.csv", "summary.json", "sweep.json"}) {
     ASSERT_TRUE(fs::exists(a / f)) << a / f;
     ASSERT_TRUE(fs::exists(b / f)) << b / f;
-    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+    EXPECT_EQ(readFile(a / f), readFile(b / f)) << f;
   }
 }
 
@@ -187,7 +183,7 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
     const std::string size = rows[i].at("camera.image_size_px");
     EXPECT_TRUE(size == "[640, 480]" || size == "[800, 600]") << size;
   }
-  EXPECT_EQ(lines(slurp(path("out") + "/timing.csv")).size(), 14u);
+  EXPECT_EQ(lines(readFile(path("out") + "/timing.csv")).size(), 14u);
   EXPECT_FALSE(fs::exists(path("out") + "/trials.partial.csv"));
   std::ifstream js(path("out") + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
@@ -195,7 +191,7 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
   for (const char* k : {"successes", "success_rate", "failed_ids", "failed", "percentiles"}) EXPECT_TRUE(j.contains(k)) << k;
   for (const char* k : {"abs_final_x_m", "abs_final_phi_deg", "abs_final_z_m"})
     for (const char* p : {"p50", "p90", "p99", "max"}) EXPECT_TRUE(j["percentiles"][k].contains(p)) << k << " " << p;
-  EXPECT_EQ(slurp(path("out") + "/summary.json").find("wall"), std::string::npos) << "no wall time in summary.json";
+  EXPECT_EQ(readFile(path("out") + "/summary.json").find("wall"), std::string::npos) << "no wall time in summary.json";
 }
 
 TEST_F(Sweep, TwoShardsMergedEqualTheUnshardedRunTrialForTrial) {
@@ -210,7 +206,7 @@ TEST_F(Sweep, TwoShardsMergedEqualTheUnshardedRunTrialForTrial) {
   const Result m = mergeIn({path("shard1"), path("shard0")}, path("merged"));
   ASSERT_EQ(m.status, 0) << m.output;
   expectSameResults(path("all"), path("merged"));
-  EXPECT_EQ(lines(slurp(path("merged") + "/timing.csv")).size(), 14u);
+  EXPECT_EQ(lines(readFile(path("merged") + "/timing.csv")).size(), 14u);
 }
 
 TEST_F(Sweep, ThreeShardsFromTheSlurmArrayMergeToTheUnshardedRun) {
@@ -245,7 +241,7 @@ TEST_F(Sweep, ResumeDoesNotRerunTrials) {
   const std::string sweep = write("s.yaml", smallSweep());
   const std::string out = path("out");
   ASSERT_EQ(sweepIn(sweep, out).status, 0);
-  const std::string complete = slurp(out + "/trials.csv");
+  const std::string complete = readFile(out + "/trials.csv");
 
   // Mark trial 2's row (a rerun would overwrite the mark) and delete trial 4's row.
   auto ls = lines(complete);
@@ -262,7 +258,7 @@ TEST_F(Sweep, ResumeDoesNotRerunTrials) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("12 of 13 trials already done"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("1 run now"), std::string::npos) << r.output;
-  const auto after = lines(slurp(out + "/trials.csv"));
+  const auto after = lines(readFile(out + "/trials.csv"));
   ASSERT_EQ(after.size(), 14u);
   EXPECT_EQ(after[3], original2 + "MARK") << "trial 2 was run again";
   EXPECT_EQ(after[5], lines(complete)[5]) << "trial 4 was not rerun identically";
@@ -281,7 +277,7 @@ TEST_F(Sweep, ResumeAfterAnInterruptionKeepsTheFlushedRowsAndDropsACutLine) {
   const std::string out = path("out");
   fs::create_directories(out);
   fs::copy_file(path("ref") + "/sweep.json", out + "/sweep.json");
-  const auto ref = lines(slurp(path("ref") + "/trials.csv"));
+  const auto ref = lines(readFile(path("ref") + "/trials.csv"));
   std::string partial = ref[0] + ",wall_time_s\n";
   for (int id : {0, 5, 9}) partial += ref[static_cast<std::size_t>(id + 1)] + ",0.125\n";
   partial += ref[3].substr(0, 10);  // trial 2, cut in the middle
@@ -291,11 +287,11 @@ TEST_F(Sweep, ResumeAfterAnInterruptionKeepsTheFlushedRowsAndDropsACutLine) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("3 of 13 trials already done"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("10 run now"), std::string::npos) << r.output;
-  EXPECT_EQ(slurp(out + "/trials.csv"), slurp(path("ref") + "/trials.csv"));
-  EXPECT_EQ(slurp(out + "/summary.json"), slurp(path("ref") + "/summary.json"));
+  EXPECT_EQ(readFile(out + "/trials.csv"), readFile(path("ref") + "/trials.csv"));
+  EXPECT_EQ(readFile(out + "/summary.json"), readFile(path("ref") + "/summary.json"));
   EXPECT_FALSE(fs::exists(out + "/trials.partial.csv"));
   // The wall times of the trials not rerun are kept.
-  const auto timing = lines(slurp(out + "/timing.csv"));
+  const auto timing = lines(readFile(out + "/timing.csv"));
   EXPECT_EQ(timing[1], "0,0.125");
   EXPECT_EQ(timing[6], "5,0.125");
 }
