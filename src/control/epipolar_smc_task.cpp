@@ -73,8 +73,8 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
   stopped_ = false;
   ecx0_ = m0.e.ecx;
   etx0_ = m0.e.etx;
-  depth_observable_ = depthObservable(etx0_, params_.alpha_x, params_.depth_min_bearing);
-  step_ = params_.depth_correction && !depth_observable_ ? Step::DepthUnobservable : Step::Epipoles;
+  const bool observable = depthObservable(etx0_, params_.alpha_x, params_.depth_min_bearing);
+  step_ = params_.depth_correction && !observable ? Step::DepthUnobservable : Step::Epipoles;
   depth_start_ = -1.0;
   phi_hat_ = 0.0;
   sz_ = 0.0;
@@ -89,20 +89,14 @@ double EpipolarSmcTask::depthHeadingBoundaryLayer() const {
   return std::max(terminalBoundaryLayer(), params_.alpha_x * std::tan(params_.Th));
 }
 
-double EpipolarSmcTask::thirdViewHeading(const ThirdViewMeasurement& m) const {
-  return geometry::headingFromThreeViews(m.e, ecx0_, etx0_, params_.alpha_x);
-}
-
-const vpColVector& EpipolarSmcTask::depthStep(const ThirdViewMeasurement& m) {
+const vpColVector& EpipolarSmcTask::depthStep(bool third_view) {
   const EpipolarSmcParams& p = params_;
   ref_ = EpipoleReference{};
-  if (!m.valid || !std::isfinite(m.e.ei) || !std::isfinite(m.e.eip)) {
+  if (!third_view) {
     law_ = Law::Hold;
     return u_;
   }
   law_ = Law::Depth;
-  phi_hat_ = thirdViewHeading(m);
-  sz_ = m.e.ei - ecx0_;
   DepthLawInputs in;
   in.sz = sz_;
   in.sign_bz = -signum(etx0_);  // sign(b_z) = sign(x0) = -sign(e_tx(0)) for z0 < 0
@@ -129,7 +123,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   // Step 2 starts (latched) in the terminal phase once the heading from the third view is within
   // T_h of the target's: step 1 has zeroed the epipoles, and the terminal rotation has aligned phi.
   const bool third_view = m.initial.valid && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
-  phi_hat_ = third_view ? thirdViewHeading(m.initial) : 0.0;
+  phi_hat_ = third_view ? geometry::headingFromThreeViews(m.initial.e, ecx0_, etx0_, params_.alpha_x) : 0.0;
   sz_ = third_view ? m.initial.e.ei - ecx0_ : 0.0;
   if (step_ == Step::Epipoles && params_.depth_correction && third_view && (t > params_.T || arrived_) &&
       std::fabs(phi_hat_) <= params_.Th) {
@@ -141,7 +135,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
       s_[0] = m.e.ecx;
       s_[1] = m.e.etx;
     }
-    return depthStep(m.initial);
+    return depthStep(third_view);
   }
   if (!m.valid || !finite(m.e)) {
     law_ = Law::Hold;

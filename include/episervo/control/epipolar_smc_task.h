@@ -193,10 +193,10 @@ private:
   bool arrived_ = false;
   bool stopped_ = false;
   // Step 2 (depth correction).
-  const vpColVector& depthStep(const ThirdViewMeasurement& m);
-  double thirdViewHeading(const ThirdViewMeasurement& m) const;
+  /// Step 2's command from this step's phi_hat_ and sz_ (set by computeControlLaw); \p third_view:
+  /// the third view was valid and finite (else hold).
+  const vpColVector& depthStep(bool third_view);
   double ecx0_ = 0.0, etx0_ = 0.0;  ///< measured e(0) [px]
-  bool depth_observable_ = true;
   double depth_start_ = -1.0;
   double phi_hat_ = 0.0, sz_ = 0.0;
   Step step_ = Step::Epipoles;
