@@ -13,7 +13,6 @@
 #include "episervo/io/log_csv.h"
 #include "episervo/io/scenario_yaml.h"
 #include "episervo/io/summary_json.h"
-#include "episervo/sim/epipole_sensor.h"
 #include "episervo/sim/simulation.h"
 
 namespace episervo {
@@ -58,7 +57,7 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
       std::snprintf(text, sizeof text, "%3d%%  t = %.1f s", static_cast<int>(100 * done / simulation.stepCount()), r.t);
       return std::string(text);
     });
-    if (images) images->record(r, simulation.sensor() ? &simulation.sensor()->lastCorrespondences() : nullptr);
+    if (images) images->record(r, simulation.source().lastCorrespondences());
   });
   log.close();
   if (images) images->finish();

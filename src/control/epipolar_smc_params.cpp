@@ -1,8 +1,9 @@
 /// \file epipolar_smc_params.cpp
 /// \brief EpipolarSmcParams::validate(): the ranges of the task's parameters, checked once.
 
+#include "episervo/control/epipolar_smc_params.h"
+
 #include "episervo/common/config_error.h"
-#include "episervo/control/epipolar_smc_task.h"
 
 namespace episervo {
 namespace control {

@@ -12,27 +12,6 @@ namespace {
 bool finite(const geometry::Epipoles& e) { return std::isfinite(e.ecx) && std::isfinite(e.etx); }
 }  // namespace
 
-const char* toString(Law law) {
-  switch (law) {
-    case Law::Decoupling: return "decoupling";
-    case Law::Bounded: return "bounded";
-    case Law::Terminal: return "terminal";
-    case Law::Hold: return "hold";
-    case Law::Stop: return "stop";
-    case Law::Depth: return "depth";
-  }
-  return "unknown";
-}
-
-const char* toString(Step step) {
-  switch (step) {
-    case Step::Epipoles: return "epipoles";
-    case Step::Depth: return "depth";
-    case Step::DepthUnobservable: return "depth_unobservable";
-  }
-  return "unknown";
-}
-
 EpipolarSmcTask::EpipolarSmcTask(const EpipolarSmcParams& params) { setParameters(params); }
 
 void EpipolarSmcTask::setParameters(const EpipolarSmcParams& params) {

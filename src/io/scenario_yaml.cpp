@@ -213,6 +213,7 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.estimator.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
     key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
 
+    key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper"),
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.smc.d; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),
     key("controller.T_s", [](auto& s) -> auto& { return s.controller.smc.T; }, "s", "time to drive the epipoles to zero, T in (18), > 0"),

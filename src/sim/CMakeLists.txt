@@ -1,1 +1,1 @@
-target_sources(episervo_sim PRIVATE simulation.cpp run_summary.cpp epipole_sensor.cpp scenario_validate.cpp faults.cpp)
+target_sources(episervo_sim PRIVATE simulation.cpp run_summary.cpp epipole_sensor.cpp scenario_validate.cpp faults.cpp controllers.cpp measurement_source.cpp analytic_source.cpp)

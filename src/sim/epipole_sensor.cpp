@@ -69,6 +69,8 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
     vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
     if (faults) faults->corruptImage(true_camera_, matches_);
   }
+  m.points = &matches_;
+  m.pose.valid = false;
   if (frozen_monitor_.update(matches_, pose)) {
     markFrozenImage(rec, matches_.size());
     m.valid = false;
@@ -83,6 +85,7 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
   m.rotation_only = false;
   if (m.valid) {
     m.e = estimate_.epipoles;
+    m.pose = control::RelativePose{estimate_.R, estimate_.t, true};
     const geometry::Branch& b = estimate_.branch;
     const bool same_as_current =
         b.target_in_front == branch_.target_in_front && b.current_behind_target == branch_.current_behind_target;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "episervo/sim/controllers.h"
 #include "episervo/sim/scenario.h"
 
 namespace episervo {
@@ -75,6 +76,7 @@ void EpipolesConfig::validate() const {
 }
 
 void ControllerConfig::validate() const {
+  requireControllerType(type);
   common::requirePositive(focal_mm, "ControllerConfig::focal_mm");
   smc.validate();
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "episervo/geometry/third_view.h"
+#include "episervo/sim/controllers.h"
 #include "episervo/sim/epipole_sensor.h"
 
 namespace episervo {
@@ -19,35 +20,25 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
 
 Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : scenario_(scenario) {
   scenario_.validate();
-  task_.setParameters(taskParameters(scenario_));
+  controller_ = makeController(scenario_);
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
   faults_ = std::make_unique<FaultInjector>(scenario_.faults, scenario_.sim.seed, 1.0 / scenario_.camera.rate_hz);
-  if (estimated()) {
-    if (!scene) throw ConfigError("scene", "epipoles.source: estimated needs a scene file");
-    scene_ = *scene;
-    sensor_ = std::make_unique<EpipoleSensor>(scenario_, scene_);
-  }
+  if (scene) scene_ = *scene;
+  source_ = makeMeasurementSource(scenario_, scene ? &scene_ : nullptr);
   measure(0);
   if (!measurement_.valid)
     throw ConfigError("scene", std::string("the epipoles cannot be estimated at the initial pose (") +
                                    (estimate_.refusal[0] ? estimate_.refusal : "not finite") + ")");
-  task_.initialize(measurement_);
+  controller_->initialize(measurement_);
 }
 
 Simulation::~Simulation() = default;
 
-void Simulation::measureAnalytic() {
-  measurement_.e = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
-  measurement_.branch = geometry::analyticBranch(pose_);
-  measurement_.valid = std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
-  measureThirdViewAnalytic();
-}
-
 bool Simulation::measure(long k) {
   frame_faults_ = 0;
   if (!framed()) {
-    measureAnalytic();
+    source_->measure(pose_, measurement_, estimate_, nullptr);
     return true;
   }
   // Frame j is due at t_j = j / rate (+ jitter); it is taken at the first control period k dt >= t_j.
@@ -59,30 +50,18 @@ bool Simulation::measure(long k) {
   const FrameFaults& f = faults_->beginFrame(next_frame_, t);
   while (faults_->dueTime(next_frame_) <= t + 1e-9) ++next_frame_;
   frame_faults_ = f.bits();
-  if (f.dropped) {  // lost: the task keeps the last measurement, as between frames
+  if (f.dropped) {  // lost: the controller keeps the last measurement, as between frames
     estimate_.frame = false;
     return false;
   }
-  if (estimated()) {
-    sensor_->measure(pose_, measurement_, estimate_, faults_.get());
-    // Degenerate and nothing else: a model that does not fit its own points (outliers) says
-    // nothing about the parallax, and a rotation-only frame measured the heading.
-    const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) &&
-                                    !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual));
-    // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
-    if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
-  } else {
-    if (!f.frozen) measureAnalytic();  // frozen: the previous measurement again
-    estimate_ = EstimateRecord{};
-    estimate_.frame = true;
-    const double e[2] = {measurement_.e.ecx, measurement_.e.etx};
-    if (frozen_monitor_.update(e, 2, pose_)) {
-      markFrozenImage(estimate_, 0);
-      measurement_.valid = false;
-      measurement_.initial.valid = false;  // the third view is as stale as the rest
-    }
-  }
-  // One component NaN, the valid flag untouched: the task itself must refuse to act on it.
+  source_->measure(pose_, measurement_, estimate_, faults_.get());
+  // Degenerate and nothing else: a model that does not fit its own points (outliers) says
+  // nothing about the parallax, and a rotation-only frame measured the heading.
+  const bool refused_degenerate =
+      (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual));
+  // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
+  if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
+  // One component NaN, the valid flag untouched: the controller itself must refuse to act on it.
   if (f.nan) measurement_.e.ecx = std::numeric_limits<double>::quiet_NaN();
   return true;
 }
@@ -92,11 +71,13 @@ bool Simulation::step(StepRecord& r) {
   const double t = time();
   if (k_ > 0) measure(k_);
   // Degenerate frames whose homography is not a rotation: no parallax usable and no heading.
-  // Before arrival this ends the servo; after it (terminal rotation under way) they are held.
-  if (k_ > 0 && estimated() && !task_.hasArrived() && task_.getStep() != control::Step::Depth &&
+  // While the controller relies on the target pair's parallax this ends the servo; after it
+  // (the SMC: arrival, whose terminal rotation is under way, or step 2) they are held.
+  if (k_ > 0 && controller_->needsTargetParallax() &&
       degenerate_frames_ >= scenario_.epipoles.degenerate_frames_to_stop)
-    task_.stop();
-  const vpColVector& u = task_.computeControlLaw(t, measurement_);
+    controller_->stop();
+  r.commanded = controller_->update(t, measurement_);
+  const control::ControllerState state = controller_->state();
 
   r.step = k_;
   r.t = t;
@@ -104,41 +85,34 @@ bool Simulation::step(StepRecord& r) {
   r.measured = measurement_.e;
   r.measurement_valid = measurement_.valid && std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
   r.analytic = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
-  r.reference = task_.getReference();
-  r.sc = task_.getError()[0];
-  r.st = task_.getError()[1];
-  r.psi = task_.getAngles().psi;
-  r.phi_minus_psi = task_.getAngles().phi_minus_psi;
-  r.commanded = {u[0], u[1]};
+  r.reference = state.reference;
+  r.sc = state.sc;
+  r.st = state.st;
+  r.psi = state.angles.psi;
+  r.phi_minus_psi = state.angles.phi_minus_psi;
   r.applied = scenario_.robot.limits.apply(r.commanded);
-  r.law = task_.getLaw();
+  r.law = state.law;
   r.estimate = estimate_;
   if (k_ == 0) r.estimate.frame = framed();
   r.faults = frame_faults_;
-  recordThirdView(r);
+  recordThirdView(state, r);
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
   return true;
 }
 
-void Simulation::measureThirdViewAnalytic() {
-  control::ThirdViewMeasurement& m = measurement_.initial;
-  m.e = geometry::thirdViewEpipoles(pose_, scenario_.robot.initial_pose, scenario_.camera.alphaX());
-  m.valid = scenario_.controller.smc.depth_correction && std::isfinite(m.e.ei) && std::isfinite(m.e.eip);
-}
-
-void Simulation::recordThirdView(StepRecord& r) const {
+void Simulation::recordThirdView(const control::ControllerState& state, StepRecord& r) const {
   ThirdViewRecord& tv = r.third_view;
-  tv.step = task_.getStep();
+  tv.step = state.step;
   tv.measured = measurement_.initial.e;
   tv.valid = measurement_.initial.valid;
   tv.analytic = geometry::thirdViewEpipoles(pose_, scenario_.robot.initial_pose, scenario_.camera.alphaX());
-  tv.sz = task_.getDepthError();
-  tv.phi_hat = task_.getThirdViewHeading();
-  if (sensor_) {
-    tv.inliers = sensor_->lastThirdViewRecord().inliers;
-    tv.refusal = sensor_->lastThirdViewRecord().refusal;
+  tv.sz = state.sz;
+  tv.phi_hat = state.phi_hat;
+  if (const EstimateRecord* third = source_->lastThirdViewRecord()) {
+    tv.inliers = third->inliers;
+    tv.refusal = third->refusal;
   }
 }
 

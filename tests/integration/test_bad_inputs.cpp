@@ -128,7 +128,7 @@ const FileCase kScenarioFiles[] = {
   {"unknown_key_wrong_section.yaml",    4, "camera.max_w_radps",      "unknown key; did you mean `robot.max_w_radps`?"},
   {"unknown_section.yaml",              2, "controler",               "unknown key; did you mean `controller`?"},
   {"unknown_top_key.yaml",              4, "frobnicate",              "unknown key; expected one of: name, scene, robot, camera, epipoles, controller, sim, output, faults"},
-  {"unknown_key_merge.yaml",            3, "controller.<<",           "unknown key; expected one of: focal_mm, d_m, T_s"},
+  {"unknown_key_merge.yaml",            3, "controller.<<",           "unknown key; expected one of: type, focal_mm, d_m, T_s"},
   {"unknown_key_newline.yaml",          3, "controller.kc\\nkt",      "unknown key"},
   // wrong types
   {"wrong_type_string.yaml",            3, "controller.kc",           "expected a number, got \"fast\""},

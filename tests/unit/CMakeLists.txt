@@ -10,3 +10,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)
 endif()
 add_subdirectory(io)
 add_subdirectory(alloc)
+# The seams of the simulation: the controller registry and interface, the measurement sources.
+episervo_add_gtest(episervo_sim_tests
+  SOURCES sim/test_seams.cpp
+  LIBS episervo_io)

@@ -16,7 +16,10 @@ namespace geo = episervo::geometry;
 namespace {
 constexpr double kAlpha = 600.0;
 ctl::EpipoleMeasurement measure(const geo::Pose2& p) {
-  return {geo::analyticEpipoles(p, kAlpha), geo::analyticBranch(p), true, false, 0.0, {}};
+  ctl::EpipoleMeasurement m;
+  m.e = geo::analyticEpipoles(p, kAlpha);
+  m.branch = geo::analyticBranch(p);
+  return m;
 }
 }  // namespace
 

@@ -38,7 +38,7 @@
 /// \code
 ///   episervo::app::RunImageWriter images(scenario, scene, dir.tempPath(), scenario.scene, std::cerr);
 ///   simulation.run([&](const episervo::sim::StepRecord& r) {
-///     images.record(r, simulation.sensor() ? &simulation.sensor()->lastCorrespondences() : nullptr);
+///     images.record(r, simulation.source().lastCorrespondences());
 ///   });
 ///   images.finish();
 /// \endcode
@@ -100,7 +100,7 @@ class RunImageWriter {
 
   /// Called for every step, in order: extends the path and, when the schedule says so, renders,
   /// annotates and writes cam_%05d.png, view_%05d.png and a video frame.
-  /// \param used the correspondences the estimator used (Simulation::sensor()->lastCorrespondences()),
+  /// \param used the correspondences the estimator used (Simulation::source().lastCorrespondences()),
   ///             or nullptr with analytic epipoles (the scene's landmarks are projected instead).
   /// \throws std::runtime_error if a PNG cannot be written.
   void record(const sim::StepRecord& record, const vision::Correspondences* used = nullptr);

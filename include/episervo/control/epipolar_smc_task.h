@@ -58,69 +58,16 @@
 #include <visp3/core/vpColVector.h>
 
 #include "episervo/control/depth_correction.h"
+#include "episervo/control/epipolar_smc_params.h"
+#include "episervo/control/law_in_force.h"
 #include "episervo/control/laws.h"
+#include "episervo/control/measurement.h"
 #include "episervo/control/references.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/geometry/third_view.h"
 
 namespace episervo {
 namespace control {
-
-/// Parameters of the task, the paper's values by default (Section VI). The gains of the
-/// decoupling-based law (14), with alpha_x and d, are its DecouplingGains (control/laws.h).
-struct EpipolarSmcParams : DecouplingGains {
-  double T = 100.0;           ///< time to zero the epipoles (18) [s], > 0
-  double Th = 0.03;           ///< switching threshold T_h [rad], in (0, pi/2)
-  double M = 0.5;             ///< (15) [m/s], > 0
-  double N = 0.4;             ///< (15) [rad/s], > 0
-  double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
-  double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
-  double control_period = 0.01;       ///< Delta t [s], > 0
-  bool depth_correction = false;      ///< enable step 2 (depth from the third view)
-  double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
-  double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
-  double depth_min_bearing = 0.05;    ///< |atan(e_tx(0)/alpha)| below this: depth unobservable [rad], in (0, pi/2)
-  /// Throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first bad member.
-  void validate() const;
-};
-
-/// The law in force at a step (the `law` column of log.csv).
-enum class Law {
-  Decoupling,  ///< (14)
-  Bounded,     ///< (15)
-  Terminal,    ///< after T: v = 0, w from (15) with a boundary layer
-  Hold,        ///< no valid measurement: zero command
-  Stop,        ///< stopped by the caller (stop()): zero command from then on
-  Depth        ///< step 2: depth correction from the third view
-};
-const char* toString(Law law);
-
-/// The step in force (the `servo_step` column of log.csv).
-enum class Step {
-  Epipoles,          ///< step 1: the paper's servo (and its terminal phase)
-  Depth,             ///< step 2: depth correction from the third view (latched)
-  DepthUnobservable  ///< step 1 for good: depth correction asked, initial pose on the target's axis
-};
-const char* toString(Step step);
-
-/// The epipoles of the pair (initial image, current image), for step 2.
-struct ThirdViewMeasurement {
-  geometry::ThirdViewEpipoles e;  ///< e_i (current centre in the initial image), e'_i [px]
-  bool valid = false;             ///< false: not measured or refused (step 2 then holds)
-};
-
-/// One measurement of the epipoles, as the task receives it.
-struct EpipoleMeasurement {
-  geometry::Epipoles e;    ///< [px] relative to the principal point
-  geometry::Branch branch; ///< cheirality (which side of each camera the other one is)
-  bool valid = true;       ///< false: refused estimate, the task holds
-  /// No parallax left (the camera centre is at the target's): the epipoles are undefined and
-  /// only the rotation to the target view is known, as `phi` (from the infinite homography).
-  /// The task then enters the terminal phase and turns in place to phi = 0.
-  bool rotation_only = false;
-  double phi = 0.0;        ///< with rotation_only: heading relative to the target view [rad]
-  ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
-};
 
 class EpipolarSmcTask {
 public:

@@ -22,9 +22,10 @@
 #include <cstdint>
 #include <string>
 
-#include "episervo/control/epipolar_smc_task.h"
-#include "episervo/sim/faults.h"
 #include "episervo/common/random.h"
+#include "episervo/control/measurement.h"
+#include "episervo/sim/faults.h"
+#include "episervo/sim/measurement_source.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
 #include "episervo/vision/camera.h"
@@ -41,7 +42,8 @@ namespace sim {
 bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,
                                    double& phi);
 
-class EpipoleSensor {
+/// The estimated measurement source (`epipoles.source: estimated`, sim/measurement_source.h).
+class EpipoleSensor : public MeasurementSource {
 public:
   /// \throws ConfigError (key `scene`) if the scene has fewer than 8 landmarks seen by the target camera.
   EpipoleSensor(const Scenario& scenario, const vision::Scene& scene);
@@ -52,17 +54,19 @@ public:
   /// re-uses the previous frame's correspondences; feature loss and outlier bursts corrupt them.
   /// A frame whose points equal the previous frame's although the robot moved is refused, unestimated
   /// (flag kFlagFrozenImage): with or without injected faults.
+  /// The measurement also carries the frame's correspondences (`points`) and, when the estimate
+  /// is accepted, its relative pose (`pose`).
   void measure(const geometry::Pose2& pose, control::EpipoleMeasurement& measurement, EstimateRecord& record,
-               FaultInjector* faults = nullptr);
+               FaultInjector* faults = nullptr) override;
 
   std::size_t targetPointCount() const { return target_.size(); }
   const vision::ImagePoints& targetPoints() const { return target_; }
-  const vision::Correspondences& lastCorrespondences() const { return matches_; }
+  const vision::Correspondences* lastCorrespondences() const override { return &matches_; }
   const vision::EpipoleEstimate& lastEstimate() const { return estimate_; }
   /// Third view: the initial image (empty until the first frame or without depth correction).
   const vision::ImagePoints& initialPoints() const { return initial_; }
   /// Third view: the last frame's estimator statistics of the pair (current, initial).
-  const EstimateRecord& lastThirdViewRecord() const { return third_record_; }
+  const EstimateRecord* lastThirdViewRecord() const override { return &third_record_; }
 
 private:
   const vision::Scene& scene_;

@@ -18,7 +18,7 @@
 
 #include "episervo/common/config_error.h"
 #include "episervo/common/units.h"
-#include "episervo/control/epipolar_smc_task.h"
+#include "episervo/control/epipolar_smc_params.h"
 #include "episervo/geometry/pose.h"
 #include "episervo/robot/unicycle.h"
 #include "episervo/vision/camera.h"
@@ -60,6 +60,9 @@ struct EpipolesConfig {
 };
 
 struct ControllerConfig {
+  /// The controller, by its name in the registry (sim/controllers.h); validate() refuses a name
+  /// no controller is registered under.
+  std::string type = "epipolar_smc";
   /// Focal length the controller believes [mm], > 0: alpha_x,e = focal_mm / camera.pixel_mm
   /// (Scenario::believedAlphaX()), the task's alpha_x and the estimator's K.
   double focal_mm = 6.0;

@@ -2,10 +2,11 @@
 /// \file simulation.h
 /// \brief Simulation: the closed loop of one scenario, period by period.
 ///
-/// Per control period k (t = k dt): measure the epipoles at the true pose, let the task
-/// compute (v, w), clip them to the actuator limits, record the step, integrate (4)
-/// exactly over dt. No file I/O, no clock: observers receive each StepRecord and the
-/// caller writes what it wants.
+/// Per control period k (t = k dt): take the camera frame due (if any) from the measurement
+/// source at the true pose (sim/measurement_source.h), let the controller compute (v, w)
+/// (control/controller.h, the one `controller.type` names: sim/controllers.h), clip them to
+/// the actuator limits, record the step, integrate (4) exactly over dt. No file I/O, no
+/// clock: observers receive each StepRecord and the caller writes what it wants.
 ///
 /// Epipole source (`epipoles.source`):
 ///  - analytic: eq. (5) at the true pose with the true alpha_x, and the pose's branch, every period;
@@ -27,8 +28,10 @@
 #include <functional>
 #include <memory>
 
-#include "episervo/control/epipolar_smc_task.h"
+#include "episervo/control/controller.h"
+#include "episervo/control/epipolar_smc_params.h"
 #include "episervo/sim/faults.h"
+#include "episervo/sim/measurement_source.h"
 #include "episervo/sim/run_summary.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
@@ -37,18 +40,17 @@
 namespace episervo {
 namespace sim {
 
-class EpipoleSensor;
-
 /// The task's parameters in a scenario: controller.smc, with the two values it derives rather
 /// than holds, alpha_x = Scenario::believedAlphaX() and control_period = sim.dt_s (here only).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
 
 class Simulation {
 public:
-  /// Validates the scenario (ConfigError) and initialises the task from the epipoles at t = 0.
-  /// \param scene required when epipoles.source is estimated (copied); ignored otherwise.
+  /// Validates the scenario (ConfigError), builds the controller and the measurement source,
+  /// and initialises the controller from the measurement at t = 0.
+  /// \param scene required when epipoles.source is estimated (copied); may be null otherwise.
   /// \throws ConfigError (key `scene`) when the estimated source has no scene or its first
-  ///         estimate, at the initial pose, is refused.
+  ///         estimate, at the initial pose, is refused; (key `controller.type`) for an unknown controller.
   explicit Simulation(const Scenario& scenario, const vision::Scene* scene = nullptr);
   ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -67,35 +69,31 @@ public:
   const geometry::Pose2& pose() const { return pose_; }
   double time() const { return static_cast<double>(k_) * scenario_.sim.dt_s; }
   const Scenario& scenario() const { return scenario_; }
-  const control::EpipolarSmcTask& task() const { return task_; }
-  /// The estimated source's sensor (nullptr with analytic epipoles).
-  const EpipoleSensor* sensor() const { return sensor_.get(); }
+  const control::Controller& controller() const { return *controller_; }
+  const MeasurementSource& source() const { return *source_; }
 
 private:
-  bool estimated() const { return scenario_.epipoles.source == EpipolesConfig::Source::Estimated; }
   /// Measurements in camera frames: the estimated source, or analytic with a frame fault.
-  bool framed() const { return estimated() || scenario_.faults.frameFaults(); }
+  bool framed() const {
+    return scenario_.epipoles.source == EpipolesConfig::Source::Estimated || scenario_.faults.frameFaults();
+  }
   /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
   bool measure(long k);
-  void measureAnalytic();
-  /// Analytic source: the pair (initial, current) of the depth correction (valid only when enabled).
-  void measureThirdViewAnalytic();
-  void recordThirdView(StepRecord& record) const;
+  void recordThirdView(const control::ControllerState& state, StepRecord& record) const;
 
   Scenario scenario_;
-  control::EpipolarSmcTask task_;
+  std::unique_ptr<control::Controller> controller_;
   geometry::Pose2 pose_;
   long k_ = 0;
   long steps_ = 0;
   vision::Scene scene_;
-  std::unique_ptr<EpipoleSensor> sensor_;
+  std::unique_ptr<MeasurementSource> source_;
   control::EpipoleMeasurement measurement_;
   EstimateRecord estimate_;
   long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate
   int degenerate_frames_ = 0;  ///< consecutive degenerate frames
   std::unique_ptr<FaultInjector> faults_;
-  FrozenImageMonitor frozen_monitor_;  ///< analytic frames (the sensor has its own)
-  std::uint32_t frame_faults_ = 0;     ///< FaultBit bits of the frame at this step
+  std::uint32_t frame_faults_ = 0;  ///< FaultBit bits of the frame at this step
 };
 
 }  // namespace sim

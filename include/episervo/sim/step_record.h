@@ -4,9 +4,11 @@
 
 #include <cstdint>
 
-#include "episervo/control/epipolar_smc_task.h"
+#include "episervo/control/law_in_force.h"
+#include "episervo/control/references.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/geometry/pose.h"
+#include "episervo/geometry/third_view.h"
 #include "episervo/robot/unicycle.h"
 
 namespace episervo {

@@ -25,6 +25,7 @@ epipoles:
   refit_threshold_px: 2.5
   max_sampson_rms_px: 6
 controller:
+  type: epipolar_smc
   focal_mm: 6.3
   d_m: 10
   T_s: 80

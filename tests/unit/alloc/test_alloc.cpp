@@ -500,6 +500,6 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
     }
     counted = counting.counters();
   }
-  EXPECT_EQ(sim.task().getStep(), ec::Step::Depth);
+  EXPECT_EQ(sim.controller().state().step, ec::Step::Depth);
   EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
 }

@@ -276,6 +276,8 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
     // Analytic epipoles refuse image noise and outliers (they act on image points): this
     // fixture sets both, so the default of epipoles.source is checked on its own below.
     if (doc.name == "epipoles.source") continue;
+    // One controller is registered (sim/controllers.cpp): the fixture can only name the default.
+    if (doc.name == "controller.type") continue;
     const sim::Scenario reset =
         io::loadScenario(dataPath("good/scenario_full.yaml"), {doc.name + "=" + doc.default_value});
     EXPECT_NE(io::resolvedScenarioYaml(reset), full) << doc.name;
@@ -348,8 +350,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 16 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 59u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 17 + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 60u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

@@ -23,6 +23,7 @@ epipoles:
   min_parallax_px: 0.25
   rotation_tolerance: 0.07
 controller:
+  type: epipolar_smc
   focal_mm: 6.3
   d_m: 10
   T_s: 80

@@ -1,0 +1,33 @@
+#pragma once
+/// \file epipolar_smc_params.h
+/// \brief The parameters of the commuted sliding-mode servo (control/epipolar_smc_task.h), with
+///        their defaults (the paper's, Section VI) and validate() (epipolar_smc_params.cpp).
+///
+/// A scenario holds them as `controller.smc` (sim/scenario.h); the key table maps the keys
+/// `controller.kc`, `controller.d_m`, ... onto these members (io/scenario_yaml.cpp).
+
+#include "episervo/control/laws.h"
+
+namespace episervo {
+namespace control {
+
+/// Parameters of the task, the paper's values by default (Section VI). The gains of the
+/// decoupling-based law (14), with alpha_x and d, are its DecouplingGains (control/laws.h).
+struct EpipolarSmcParams : DecouplingGains {
+  double T = 100.0;                   ///< time to zero the epipoles (18) [s], > 0
+  double Th = 0.03;                   ///< switching threshold T_h [rad], in (0, pi/2)
+  double M = 0.5;                     ///< (15) [m/s], > 0
+  double N = 0.4;                     ///< (15) [rad/s], > 0
+  double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
+  double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
+  double control_period = 0.01;       ///< Delta t [s], > 0
+  bool depth_correction = false;      ///< enable step 2 (depth from the third view)
+  double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
+  double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
+  double depth_min_bearing = 0.05;    ///< |atan(e_tx(0)/alpha)| below this: depth unobservable [rad], in (0, pi/2)
+  /// Throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first bad member.
+  void validate() const;
+};
+
+}  // namespace control
+}  // namespace episervo

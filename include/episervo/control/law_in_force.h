@@ -1,0 +1,28 @@
+#pragma once
+/// \file law_in_force.h
+/// \brief The law in force and the servo's step: the `law` and `servo_step` columns of log.csv.
+
+namespace episervo {
+namespace control {
+
+/// The law in force at a step (the `law` column of log.csv).
+enum class Law {
+  Decoupling,  ///< (14)
+  Bounded,     ///< (15)
+  Terminal,    ///< after T: v = 0, w from (15) with a boundary layer
+  Hold,        ///< no valid measurement: zero command
+  Stop,        ///< stopped by the caller (stop()): zero command from then on
+  Depth        ///< step 2: depth correction from the third view
+};
+const char* toString(Law law);
+
+/// The step in force (the `servo_step` column of log.csv).
+enum class Step {
+  Epipoles,          ///< step 1: the paper's servo (and its terminal phase)
+  Depth,             ///< step 2: depth correction from the third view (latched)
+  DepthUnobservable  ///< step 1 for good: depth correction asked, initial pose on the target's axis
+};
+const char* toString(Step step);
+
+}  // namespace control
+}  // namespace episervo

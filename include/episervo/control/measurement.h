@@ -1,0 +1,53 @@
+#pragma once
+/// \file measurement.h
+/// \brief One control period's measurement, as every controller receives it (control/controller.h).
+///
+/// The epipoles and their branch are what the commuted SMC uses. A measurement source that has
+/// them also gives the image points they were estimated from and the relative pose of the
+/// estimate, for controllers that servo on points (IBVS) or on the pose (PBVS); the analytic
+/// source leaves them empty.
+
+#include <Eigen/Core>
+
+#include "episervo/geometry/epipoles.h"
+#include "episervo/geometry/third_view.h"
+#include "episervo/vision/camera.h"
+
+namespace episervo {
+namespace control {
+
+/// The epipoles of the pair (initial image, current image), for step 2.
+struct ThirdViewMeasurement {
+  geometry::ThirdViewEpipoles e;  ///< e_i (current centre in the initial image), e'_i [px]
+  bool valid = false;             ///< false: not measured or refused (step 2 then holds)
+};
+
+/// The relative pose of the current camera to the target camera: X_t = R X_c + t (X_c a point in
+/// the current camera's frame, X_t in the target's), t of unit norm (images give no scale).
+struct RelativePose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  bool valid = false;  ///< false: not measured (analytic source) or refused
+};
+
+/// One measurement, as a controller receives it.
+struct EpipoleMeasurement {
+  geometry::Epipoles e;     ///< [px] relative to the principal point
+  geometry::Branch branch;  ///< cheirality (which side of each camera the other one is)
+  bool valid = true;        ///< false: refused estimate, the task holds
+  /// No parallax left (the camera centre is at the target's): the epipoles are undefined and
+  /// only the rotation to the target view is known, as `phi` (from the infinite homography).
+  /// The task then enters the terminal phase and turns in place to phi = 0.
+  bool rotation_only = false;
+  double phi = 0.0;              ///< with rotation_only: heading relative to the target view [rad]
+  ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
+  /// The correspondences of the frame (estimated source: current[i] and target[i] are the images
+  /// of one landmark, absolute pixels, noise and outliers included), owned by the source and
+  /// valid until its next frame; nullptr with the analytic source.
+  const vision::Correspondences* points = nullptr;
+  /// The relative pose of the estimate (estimated source, when the estimate was accepted).
+  RelativePose pose;
+};
+
+}  // namespace control
+}  // namespace episervo

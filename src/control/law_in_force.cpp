@@ -1,0 +1,28 @@
+#include "episervo/control/law_in_force.h"
+
+namespace episervo {
+namespace control {
+
+const char* toString(Law law) {
+  switch (law) {
+    case Law::Decoupling: return "decoupling";
+    case Law::Bounded: return "bounded";
+    case Law::Terminal: return "terminal";
+    case Law::Hold: return "hold";
+    case Law::Stop: return "stop";
+    case Law::Depth: return "depth";
+  }
+  return "unknown";
+}
+
+const char* toString(Step step) {
+  switch (step) {
+    case Step::Epipoles: return "epipoles";
+    case Step::Depth: return "depth";
+    case Step::DepthUnobservable: return "depth_unobservable";
+  }
+  return "unknown";
+}
+
+}  // namespace control
+}  // namespace episervo

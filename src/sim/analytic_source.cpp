@@ -1,0 +1,42 @@
+#include "episervo/sim/analytic_source.h"
+
+#include <cmath>
+
+#include "episervo/geometry/epipoles.h"
+#include "episervo/geometry/third_view.h"
+
+namespace episervo {
+namespace sim {
+
+AnalyticSource::AnalyticSource(const Scenario& scenario)
+    : alpha_x_(scenario.camera.alphaX()),
+      initial_pose_(scenario.robot.initial_pose),
+      third_view_(scenario.controller.smc.depth_correction) {}
+
+void AnalyticSource::measureAt(const geometry::Pose2& pose, control::EpipoleMeasurement& m) const {
+  m.e = geometry::analyticEpipoles(pose, alpha_x_);
+  m.branch = geometry::analyticBranch(pose);
+  m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
+  m.initial.e = geometry::thirdViewEpipoles(pose, initial_pose_, alpha_x_);
+  m.initial.valid = third_view_ && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
+}
+
+void AnalyticSource::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& record,
+                             FaultInjector* faults) {
+  if (!faults) {  // read every control period
+    measureAt(pose, m);
+    return;
+  }
+  if (!faults->current().frozen) measureAt(pose, m);  // frozen: the previous measurement again
+  record = EstimateRecord{};
+  record.frame = true;
+  const double e[2] = {m.e.ecx, m.e.etx};
+  if (frozen_monitor_.update(e, 2, pose)) {
+    markFrozenImage(record, 0);
+    m.valid = false;
+    m.initial.valid = false;  // the third view is as stale as the rest
+  }
+}
+
+}  // namespace sim
+}  // namespace episervo
