@@ -10,28 +10,15 @@ namespace episervo {
 namespace sim {
 
 namespace {
-vision::EstimatorMethod methodOf(EpipolesConfig::Estimator e) {
+const char* methodOf(EpipolesConfig::Estimator e) {
   switch (e) {
-    case EpipolesConfig::Estimator::Fm8Point: return vision::EstimatorMethod::Fm8Point;
-    case EpipolesConfig::Estimator::FmRansac: return vision::EstimatorMethod::FmRansac;
-    case EpipolesConfig::Estimator::UsacMagsac: return vision::EstimatorMethod::UsacMagsac;
-    case EpipolesConfig::Estimator::UsacAccurate: return vision::EstimatorMethod::UsacAccurate;
-    case EpipolesConfig::Estimator::Essential: return vision::EstimatorMethod::Essential;
+    case EpipolesConfig::Estimator::Fm8Point: return "fm_8point";
+    case EpipolesConfig::Estimator::FmRansac: return "fm_ransac";
+    case EpipolesConfig::Estimator::UsacMagsac: return "usac_magsac";
+    case EpipolesConfig::Estimator::UsacAccurate: return "usac_accurate";
+    case EpipolesConfig::Estimator::Essential: return "essential";
   }
-  return vision::EstimatorMethod::Fm8Point;
-}
-
-vision::EstimatorOptions optionsOf(const EpipolesConfig& c) {
-  vision::EstimatorOptions o;
-  o.method = methodOf(c.estimator);
-  o.ransac_threshold_px = c.ransac_threshold_px;
-  o.confidence = c.confidence;
-  o.min_points = c.min_points;
-  o.min_parallax_ratio = c.min_parallax_ratio;
-  o.min_parallax_px = c.min_parallax_px;
-  o.refit_threshold_px = c.refit_threshold_px;
-  o.max_sampson_rms_px = c.max_sampson_rms_px;
-  return o;
+  return "fm_8point";
 }
 
 /// The estimator's statistics as recorded in the log.
@@ -48,17 +35,30 @@ void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
 }
 }  // namespace
 
+vision::EstimatorOptions estimatorOptions(const EpipolesConfig& c) {
+  vision::EstimatorOptions o;
+  o.method = methodOf(c.estimator);
+  o.ransac_threshold_px = c.ransac_threshold_px;
+  o.confidence = c.confidence;
+  o.min_points = c.min_points;
+  o.min_parallax_ratio = c.min_parallax_ratio;
+  o.min_parallax_px = c.min_parallax_px;
+  o.refit_threshold_px = c.refit_threshold_px;
+  o.max_sampson_rms_px = c.max_sampson_rms_px;
+  return o;
+}
+
 EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
     : scene_(scene),
       true_camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
       believed_camera_(sc.controller.focal_mm / sc.camera.pixel_mm, sc.controller.focal_mm / sc.camera.pixel_mm,
                        sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-      estimator_(optionsOf(sc.epipoles)),
+      estimator_(estimatorOptions(sc.epipoles)),
       noise_{sc.camera.noise_px, sc.camera.outlier_ratio},
       rotation_tolerance_(sc.epipoles.rotation_tolerance),
       rng_current_(sc.sim.seed, 1),
       third_view_(sc.controller.depth_correction),
-      estimator_initial_(optionsOf(sc.epipoles)) {
+      estimator_initial_(estimatorOptions(sc.epipoles)) {
   vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
   if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.min_points))
     throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +

@@ -56,7 +56,7 @@ std::vector<Frame> makeFrames(std::size_t n, std::uint64_t seed) {
   return frames;
 }
 
-void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
+void BM_Estimate(benchmark::State& state, const std::string& method) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const std::vector<Frame> frames = makeFrames(n, 42);
   const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
@@ -93,11 +93,11 @@ void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, ev::EstimatorMethod::Fm8Point)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, FmRansac, ev::EstimatorMethod::FmRansac)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, UsacMagsac, ev::EstimatorMethod::UsacMagsac)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, Essential, ev::EstimatorMethod::Essential)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, "fm_8point")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, FmRansac, "fm_ransac")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacMagsac, "usac_magsac")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, "usac_accurate")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Essential, "essential")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 // Projection of a scene of n landmarks into the current camera (ViSP vpPoint per landmark,
 // visibility tests) and matching with the target points: the image side of one camera frame.

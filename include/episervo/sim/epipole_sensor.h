@@ -41,6 +41,9 @@ namespace sim {
 bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,
                                    double& phi);
 
+/// The estimator options of the scenario's `epipoles.*` keys (the others keep their defaults).
+vision::EstimatorOptions estimatorOptions(const EpipolesConfig& config);
+
 class EpipoleSensor {
 public:
   /// \throws ConfigError (key `scene`) if the scene has fewer than 8 landmarks seen by the target camera.

@@ -4,7 +4,7 @@
 ///
 /// Conventions
 /// - Input pixels are ABSOLUTE (u right, v down, origin at the image corner), as produced by
-///   projectLandmarks(); they are handed to OpenCV as absolute pixels.
+///   projectLandmarks(); the methods (and OpenCV) see absolute pixels.
 /// - Fundamental matrix: \f$\mathbf{x}_t^\top \mathbf{F}\,\mathbf{x}_c = 0\f$ for a target point
 ///   \f$\mathbf{x}_t\f$ and the current point \f$\mathbf{x}_c\f$ of the same landmark (homogeneous
 ///   absolute pixels); i.e. OpenCV's points1 = current, points2 = target. F is scaled to unit
@@ -16,15 +16,15 @@
 /// - ecx, etx (geometry::Epipoles): x-coordinates relative to the principal point [px],
 ///   the same quantities, signs included, as geometry::analyticEpipoles() (eq. 5).
 /// - Branch (geometry::Branch): from cheirality. \f$\mathbf{E} = \mathbf{K}^\top\mathbf{F}\mathbf{K}\f$ with the K
-///   the caller passes (the one the controller believes) is decomposed by cv::recoverPose on
-///   the inliers: \f$X_t = R X_c + t\f$, \f$|t| = 1\f$, the solution with most triangulated points
-///   in front of both cameras. The current centre in the target frame is t
+///   the caller passes (the one the controller believes) is decomposed into its four relative
+///   poses \f$X_t = R X_c + t\f$, \f$|t| = 1\f$, and the one with most inliers in front of both cameras
+///   is taken (as cv::recoverPose decides it; EstimatorOptions::decisions). The current centre in the target frame is t
 ///   (current_behind_target: \f$t_z < 0\f$), the target centre in the current frame is
 ///   \f$-R^\top t\f$ (target_in_front: its z > 0).
 ///
 /// \code
 ///   episervo::vision::EstimatorOptions options;
-///   options.method = episervo::vision::EstimatorMethod::FmRansac;
+///   options.method = "fm_ransac";
 ///   options.ransac_threshold_px = 2.5;              // ~2.5 sigma of the pixel noise
 ///   episervo::vision::EpipoleEstimator estimator(options);
 ///   episervo::vision::EpipoleEstimate estimate;     // reused every frame
@@ -47,23 +47,31 @@
 namespace episervo {
 namespace vision {
 
-/// How F (or E) is computed.
-enum class EstimatorMethod {
-  Fm8Point,      ///< cv::findFundamentalMat(FM_8POINT): normalized 8-point on all points (not robust)
-  FmRansac,      ///< cv::findFundamentalMat(FM_RANSAC): 7-point RANSAC; OpenCV runs LMedS below 15 points
-  UsacMagsac,    ///< cv::findFundamentalMat(USAC_MAGSAC): MAGSAC++
-  UsacAccurate,  ///< cv::findFundamentalMat(USAC_ACCURATE): GC-RANSAC with local optimisation
-  Essential,     ///< cv::findEssentialMat(RANSAC, 5-point) with K; F = K^-T E K^-1
+/// The estimator's methods (EstimatorOptions::method, the scenario's `epipoles.estimator`), by name,
+/// in the registry's order: "fm_8point" (cv::findFundamentalMat FM_8POINT: normalized 8-point on
+/// all points, not robust; computed in double precision here when `refine`), "fm_ransac"
+/// (FM_RANSAC: 7-point RANSAC; OpenCV runs LMedS below 15 points), "usac_magsac" (USAC_MAGSAC:
+/// MAGSAC++), "usac_accurate" (USAC_ACCURATE: GC-RANSAC with local optimisation), "essential"
+/// (cv::findEssentialMat, 5-point RANSAC with K; F = K^-T E K^-1). A method is a strategy in
+/// src/vision/estimators/ registered by name there.
+std::vector<std::string> estimatorNames();
+
+/// How the per-frame decisions (degeneracy, branch) are computed; both decide the same (tested).
+enum class Decisions {
+  Fast,    ///< fixed-size Eigen algebra, O(points), no allocation: the homography by DLT + LM, the
+           ///< cheirality from one SVD of E and closed-form two-view depths
+  OpenCv,  ///< cv::findHomography (least squares + LM) and cv::recoverPose (triangulates every point): the reference
 };
 
-/// "fm_8point", "fm_ransac", "usac_magsac", "usac_accurate", "essential" (the scenario's names).
-const char* toString(EstimatorMethod method);
+/// "fast", "opencv".
+const char* toString(Decisions decisions);
 
 /// Options of the estimator (PoseLib's RansacOptions style). Distances in pixels are image
 /// distances. "Sampson distance" below: the first-order distance of the 4-vector
 /// (u_c, v_c, u_t, v_t) of a correspondence to the model (F, or a homography) [px].
 struct EstimatorOptions {
-  EstimatorMethod method = EstimatorMethod::Fm8Point;
+  std::string method = "fm_8point";  ///< one of estimatorNames()
+  Decisions decisions = Decisions::Fast;  ///< how the degeneracy test's homography and the cheirality are computed
   /// Robust methods: inlier threshold [px], > 0: the distance of a point to its epipolar line
   /// (FM_RANSAC: the larger of the two images' distances; also used to classify inliers when
   /// OpenCV falls back to LMedS below 15 points). Take about 2.5 to 3 sigma of the pixel noise.
@@ -71,7 +79,7 @@ struct EstimatorOptions {
   double confidence = 0.999;         ///< robust methods: RANSAC confidence, in (0, 1)
   int max_iterations = 1000;         ///< robust methods: iteration cap, > 0
   int min_points = 8;                ///< refuse with fewer usable points or inliers; values below 8 act as 8
-  /// Re-fit to the inliers in double precision after OpenCV: F by the normalized 8-point
+  /// Re-fit to the inliers in double precision after the method: F by the normalized 8-point
   /// algorithm (rank 2 enforced); for Essential, the same fit in normalised camera
   /// coordinates K^-1 x projected onto the closest essential matrix (singular values s, s, 0).
   /// OpenCV's fundamental-matrix code works on single-precision points, and FM_RANSAC and
@@ -103,12 +111,12 @@ struct EstimatorOptions {
   /// Branch: triangulated points farther than this many baselines are ignored by the
   /// cheirality vote (cv::recoverPose's distanceThresh), > 0.
   double cheirality_max_depth = 1000.0;
-  /// Robust fundamental-matrix methods (FmRansac, UsacMagsac, UsacAccurate), after the re-fit:
+  /// Robust fundamental-matrix methods (fm_ransac, usac_magsac, usac_accurate), after the re-fit:
   /// > 0: re-classify ALL usable points by their Sampson distance [px] to the current F, with
   /// thresholds 4, 2, 1, 1, 1 times this value, drop the points that triangulate behind either
   /// camera, and fit F again (8-point) each time; the inliers, the degeneracy test and the
   /// branch then use the final set. Take about 3 sigma of the pixel noise (a correspondence's
-  /// Sampson distance has the standard deviation of one pixel coordinate). 0: OpenCV's mask. >= 0.
+  /// Sampson distance has the standard deviation of one pixel coordinate). 0: the method's mask. >= 0.
   double refit_threshold_px = 0.0;
 
   /// \throws std::invalid_argument naming the first offending field.
@@ -142,8 +150,8 @@ struct EpipoleEstimate {
 /// Statistics and refusal flags (PoseLib's RansacStats style).
 struct EstimatorStats {
   std::size_t points_given = 0;        ///< correspondences passed in
-  std::size_t points_used = 0;         ///< of those, with finite coordinates (handed to OpenCV)
-  std::size_t inliers = 0;             ///< inliers of the robust method (all used points for Fm8Point)
+  std::size_t points_used = 0;         ///< of those, with finite coordinates (handed to the method)
+  std::size_t inliers = 0;             ///< inliers of the robust method (all used points for fm_8point)
   std::size_t cheirality_inliers = 0;  ///< inliers in front of both cameras for the chosen relative pose
   double sampson_rms_px = -1.0;        ///< RMS Sampson distance of the inliers to the returned F [px]; -1: not computed
   double homography_rms_px = -1.0;     ///< RMS Sampson distance of the inliers to their least-squares homography [px];
@@ -159,7 +167,7 @@ struct EstimatorStats {
   bool epipole_at_infinity = false;  ///< refusing: an epipole is (numerically) at infinity
   bool branch_ambiguous = false;     ///< refusing: too few inliers pass the cheirality test
   bool high_residual = false;        ///< refusing: RMS Sampson distance of the inliers > max_sampson_rms_px
-  bool lmeds_fallback = false;       ///< information: FmRansac with < 15 points, OpenCV ran LMedS instead
+  bool lmeds_fallback = false;       ///< information: fm_ransac with < 15 points, OpenCV ran LMedS instead
 
   /// No refusing flag is set: F, the epipoles and the branch may be used.
   bool accepted() const {
@@ -169,8 +177,11 @@ struct EstimatorStats {
   const char* refusalReason() const;
 };
 
-/// The estimator. Holds its options and private work buffers, reused from call to call (OpenCV
-/// still allocates internally); not thread-safe: one instance per thread.
+/// The estimator: one pipeline for every method (usable points -> the method's model and inliers
+/// -> double-precision re-fit -> [re-classification] -> epipoles -> residual gate -> degeneracy ->
+/// branch). Holds its options and private work buffers, reused from call to call: with the default
+/// method and decisions, an estimate allocates nothing once the buffers have grown (OpenCV's
+/// methods and the OpenCV decisions allocate internally). Not thread-safe: one instance per thread.
 class EpipoleEstimator {
 public:
   /// \throws std::invalid_argument if options.validate() does.
@@ -181,7 +192,11 @@ public:
   EpipoleEstimator(const EpipoleEstimator&) = delete;
   EpipoleEstimator& operator=(const EpipoleEstimator&) = delete;
 
-  const EstimatorOptions& options() const { return options_; }
+  const EstimatorOptions& options() const;
+
+  /// Grows the work buffers for up to \p points correspondences, so that no later estimate with
+  /// as many points allocates (they otherwise grow at the first estimate of each larger size).
+  void reserve(std::size_t points);
 
   /// Estimates F, the epipoles and the branch from \p matches.
   /// \param matches absolute pixel correspondences (is_outlier is ignored)
@@ -189,15 +204,12 @@ public:
   ///                relative, its K is used by Essential and by the cheirality (branch) step
   /// \param[out] out overwritten; meaningful only if the returned stats are accepted()
   /// Deterministic: the same input gives the same output (OpenCV's robust estimators are
-  /// seeded internally with fixed seeds).
+  /// seeded internally with fixed seeds). \p out.inliers keeps its capacity.
   EstimatorStats estimate(const Correspondences& matches, const CameraModel& camera, EpipoleEstimate& out);
 
 private:
-  void refitOnAllPoints(const CameraModel& camera, std::size_t min_points, Eigen::Matrix3d& F, EstimatorStats& stats,
-                        EpipoleEstimate& out);
-  struct Workspace;
-  EstimatorOptions options_;
-  std::unique_ptr<Workspace> workspace_;
+  class Pipeline;
+  std::unique_ptr<Pipeline> pipeline_;
 };
 
 /// One-shot convenience: EpipoleEstimator(options).estimate(matches, camera, out).

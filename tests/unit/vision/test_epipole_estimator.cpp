@@ -19,14 +19,13 @@
 namespace ev = episervo::vision;
 namespace eg = episervo::geometry;
 using episervo::sim::Random;
-using ev::EstimatorMethod;
 using namespace episervo::vision::testing;
 
 namespace {
 
-const EstimatorMethod kAllMethods[] = {EstimatorMethod::Fm8Point, EstimatorMethod::FmRansac,
-                                       EstimatorMethod::UsacMagsac, EstimatorMethod::UsacAccurate,
-                                       EstimatorMethod::Essential};
+const std::string kAllMethods[] = {"fm_8point", "fm_ransac",
+                                       "usac_magsac", "usac_accurate",
+                                       "essential"};
 
 /// Direction error [deg] of the current epipole, atan(ecx / alpha), modulo pi (the epipole
 /// is a projective point: +-infinity are the same direction).
@@ -47,7 +46,7 @@ double median(std::vector<double> v) {
   return v.empty() ? NAN : v[v.size() / 2];
 }
 
-ev::EstimatorOptions optionsFor(EstimatorMethod method, double threshold_px = 1.0) {
+ev::EstimatorOptions optionsFor(const std::string& method, double threshold_px = 1.0) {
   ev::EstimatorOptions o;
   o.method = method;
   o.ransac_threshold_px = threshold_px;
@@ -72,8 +71,11 @@ TEST(EstimatorOptions, ValidateRejectsBadValues) {
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.max_sampson_rms_px = 0.0; })), std::invalid_argument);
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.min_cheirality_fraction = 1.5; })),
                std::invalid_argument);
-  EXPECT_STREQ(ev::toString(EstimatorMethod::UsacMagsac), "usac_magsac");
-  EXPECT_STREQ(ev::toString(EstimatorMethod::Essential), "essential");
+  EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.method = "fm_9point"; })), std::invalid_argument);
+  EXPECT_EQ(ev::estimatorNames(),
+            (std::vector<std::string>{"fm_8point", "fm_ransac", "usac_magsac", "usac_accurate", "essential"}));
+  EXPECT_STREQ(ev::toString(ev::Decisions::Fast), "fast");
+  EXPECT_STREQ(ev::toString(ev::Decisions::OpenCv), "opencv");
 }
 
 // Conventions on one exact configuration: F's null vectors are the projections of the
@@ -86,7 +88,7 @@ TEST(EpipoleEstimator, ConventionsOnExactData) {
   ev::Correspondences m;
   makeCorrespondences(scene, pose, camera, m);
   ev::EpipoleEstimate e;
-  const ev::EstimatorStats s = ev::estimateEpipoles(m, camera, optionsFor(EstimatorMethod::Fm8Point), e);
+  const ev::EstimatorStats s = ev::estimateEpipoles(m, camera, optionsFor("fm_8point"), e);
   ASSERT_TRUE(s.accepted()) << s.refusalReason();
   EXPECT_EQ(s.points_given, m.size());
   EXPECT_EQ(s.points_used, m.size());
@@ -128,7 +130,7 @@ TEST(EpipoleEstimator, ConventionsOnExactData) {
 TEST(EpipoleEstimator, NoiseFreeFarPosesMatchAnalyticEpipoles) {
   const ev::CameraModel camera = paperCamera();
   for (double refit_px : {0.0, 3.0}) {
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     ev::EstimatorOptions options = optionsFor(method);
     options.refit_threshold_px = refit_px;
     ev::EpipoleEstimator estimator(options);
@@ -141,15 +143,15 @@ TEST(EpipoleEstimator, NoiseFreeFarPosesMatchAnalyticEpipoles) {
       makeCorrespondences(scene, pose, camera, m);
       ev::EpipoleEstimate e;
       const ev::EstimatorStats s = estimator.estimate(m, camera, e);
-      ASSERT_TRUE(s.accepted()) << ev::toString(method) << " trial " << trial << ": " << s.refusalReason();
+      ASSERT_TRUE(s.accepted()) << method << " trial " << trial << ": " << s.refusalReason();
       if (refit_px > 0.0) {
-        EXPECT_EQ(s.inliers, m.size()) << ev::toString(method) << " with refit";
+        EXPECT_EQ(s.inliers, m.size()) << method << " with refit";
       }
       const eg::Epipoles a = eg::analyticEpipoles(pose, kAlpha);
       worst = std::max({worst, std::fabs(e.epipoles.ecx - a.ecx), std::fabs(e.epipoles.etx - a.etx)});
     }
-    EXPECT_LT(worst, 0.05) << ev::toString(method) << " refit " << refit_px;
-    RecordProperty(std::string("worst_px_") + ev::toString(method) + (refit_px > 0.0 ? "_refit" : ""), fmt(worst));
+    EXPECT_LT(worst, 0.05) << method << " refit " << refit_px;
+    RecordProperty(std::string("worst_px_") + method + (refit_px > 0.0 ? "_refit" : ""), fmt(worst));
   }
   }
 }
@@ -160,7 +162,7 @@ TEST(EpipoleEstimator, NoiseFreeFarPosesMatchAnalyticEpipoles) {
 // `refine` defaults to true. Only the ones that meet it are asserted.
 TEST(EpipoleEstimator, NoiseFreeWithoutRefinementForMethodsThatCan) {
   const ev::CameraModel camera = paperCamera();
-  for (EstimatorMethod method : {EstimatorMethod::Fm8Point, EstimatorMethod::UsacMagsac, EstimatorMethod::UsacAccurate}) {
+  for (const std::string method : {"fm_8point", "usac_magsac", "usac_accurate"}) {
     ev::EstimatorOptions o = optionsFor(method);
     o.refine = false;
     ev::EpipoleEstimator estimator(o);
@@ -176,7 +178,7 @@ TEST(EpipoleEstimator, NoiseFreeWithoutRefinementForMethodsThatCan) {
       const eg::Epipoles a = eg::analyticEpipoles(pose, kAlpha);
       worst = std::max({worst, std::fabs(e.epipoles.ecx - a.ecx), std::fabs(e.epipoles.etx - a.etx)});
     }
-    EXPECT_LT(worst, 0.05) << ev::toString(method);
+    EXPECT_LT(worst, 0.05) << method;
   }
 }
 
@@ -185,7 +187,7 @@ TEST(EpipoleEstimator, NoiseFreeWithoutRefinementForMethodsThatCan) {
 // FM_8POINT (measured: ~0.2 deg). The error of atan(ecx/alpha) is what the law sees.
 TEST(EpipoleEstimator, NoisyEightPointMedianDirectionError) {
   const ev::CameraModel camera = paperCamera();
-  ev::EpipoleEstimator estimator(optionsFor(EstimatorMethod::Fm8Point));
+  ev::EpipoleEstimator estimator(optionsFor("fm_8point"));
   Random rng(31, 0);
   std::vector<double> errors_c, errors_t;
   int refused = 0;
@@ -221,7 +223,7 @@ TEST(EpipoleEstimator, NoisyEightPointMedianDirectionError) {
 TEST(EpipoleEstimator, PlanarMotionEpipolesOnTheHorizon) {
   const ev::CameraModel camera = paperCamera();
   for (double sigma : {0.0, 1.0}) {
-    ev::EpipoleEstimator estimator(optionsFor(EstimatorMethod::Fm8Point));
+    ev::EpipoleEstimator estimator(optionsFor("fm_8point"));
     Random rng(77, 0);
     std::vector<double> dy;
     for (int trial = 0; trial < 50; ++trial) {
@@ -257,7 +259,7 @@ TEST(EpipoleEstimator, BranchFromCheirality) {
       {0.0, 1.0, 0.0},            {0.5, 1.5, 10.0 * kDeg},                                    // between target and scene
       {0.0, 17.0, M_PI},          {2.0, 18.0, M_PI - 10.0 * kDeg},                            // beyond the scene, facing back
   };
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     for (double sigma : {0.0, 1.0}) {
       ev::EpipoleEstimator estimator(optionsFor(method, 2.5));
       Random noise(3, 0);
@@ -268,12 +270,12 @@ TEST(EpipoleEstimator, BranchFromCheirality) {
         ev::EpipoleEstimate e;
         const ev::EstimatorStats s = estimator.estimate(m, camera, e);
         const eg::Branch truth = eg::analyticBranch(pose);
-        ASSERT_TRUE(s.accepted()) << ev::toString(method) << " sigma " << sigma << " pose (" << pose.x << ", "
+        ASSERT_TRUE(s.accepted()) << method << " sigma " << sigma << " pose (" << pose.x << ", "
                                   << pose.z << "): " << s.refusalReason() << " ratio " << s.parallax_ratio;
         EXPECT_EQ(e.branch.target_in_front, truth.target_in_front)
-            << ev::toString(method) << " pose (" << pose.x << ", " << pose.z << ")";
+            << method << " pose (" << pose.x << ", " << pose.z << ")";
         EXPECT_EQ(e.branch.current_behind_target, truth.current_behind_target)
-            << ev::toString(method) << " pose (" << pose.x << ", " << pose.z << ")";
+            << method << " pose (" << pose.x << ", " << pose.z << ")";
         // The law's angles agree with the true ones (modulo the epipole error).
         const eg::EpipolarAngles got = eg::anglesFromEpipoles(e.epipoles, e.branch, kAlpha);
         const eg::Polar polar = eg::polarFromPose(pose);
@@ -310,7 +312,7 @@ TEST(EpipoleEstimator, DegenerateConfigurationsAreFlagged) {
     cases.push_back({"1cm", false, {0.01 * std::sin(a), 0.01 * std::cos(a), rng.uniform(-10.0, 10.0) * kDeg}});
     cases.push_back({"planar", true, randomPoseBehind(rng, -20.0, -6.0)});
   }
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     for (double sigma : {0.0, 0.5, 1.0}) {
       ev::EpipoleEstimator estimator(optionsFor(method, std::max(1.0, 2.5 * sigma)));
       Random local(99, 1);
@@ -322,9 +324,9 @@ TEST(EpipoleEstimator, DegenerateConfigurationsAreFlagged) {
         ev::corruptCurrentPoints(m, {sigma, 0.0}, camera, local);
         ev::EpipoleEstimate e;
         const ev::EstimatorStats s = estimator.estimate(m, camera, e);
-        EXPECT_FALSE(s.accepted()) << ev::toString(method) << " " << c.name << " sigma " << sigma;
+        EXPECT_FALSE(s.accepted()) << method << " " << c.name << " sigma " << sigma;
         EXPECT_TRUE(s.degenerate || s.too_few_points)
-            << ev::toString(method) << " " << c.name << " sigma " << sigma << ": " << s.refusalReason()
+            << method << " " << c.name << " sigma " << sigma << ": " << s.refusalReason()
             << " H rms " << s.homography_rms_px << " ratio " << s.parallax_ratio;
       }
     }
@@ -338,7 +340,7 @@ TEST(EpipoleEstimator, TooFewPointsAreRefusedWithoutCrashing) {
   ev::Correspondences all;
   makeCorrespondences(scene, {-3.0, -10.0, -15.0 * kDeg}, camera, all);
   ASSERT_GE(all.size(), 20u);
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     ev::EpipoleEstimator estimator(optionsFor(method));
     for (std::size_t n : {0u, 1u, 5u, 7u}) {  // 7: OpenCV would return up to 3 stacked solutions
       ev::Correspondences m = all;
@@ -348,7 +350,7 @@ TEST(EpipoleEstimator, TooFewPointsAreRefusedWithoutCrashing) {
       m.is_outlier.resize(n);
       ev::EpipoleEstimate e;
       const ev::EstimatorStats s = estimator.estimate(m, camera, e);
-      EXPECT_TRUE(s.too_few_points) << ev::toString(method) << " n = " << n;
+      EXPECT_TRUE(s.too_few_points) << method << " n = " << n;
       EXPECT_FALSE(s.accepted());
       EXPECT_EQ(e.epipoles.ecx, 0.0);
       EXPECT_EQ(e.inliers.size(), n);
@@ -363,10 +365,10 @@ TEST(EpipoleEstimator, TooFewPointsAreRefusedWithoutCrashing) {
       mn.target.resize(n);
       ev::EpipoleEstimate e;
       const ev::EstimatorStats s = estimator.estimate(mn, camera, e);
-      EXPECT_FALSE(s.wrong_shape) << ev::toString(method) << " n = " << n;
-      EXPECT_EQ(s.lmeds_fallback, method == EstimatorMethod::FmRansac);
-      if (method != EstimatorMethod::FmRansac || n == 14) {
-        EXPECT_FALSE(s.too_few_points) << ev::toString(method) << " n = " << n;
+      EXPECT_FALSE(s.wrong_shape) << method << " n = " << n;
+      EXPECT_EQ(s.lmeds_fallback, method == "fm_ransac");
+      if (method != "fm_ransac" || n == 14) {
+        EXPECT_FALSE(s.too_few_points) << method << " n = " << n;
       }
     }
   }
@@ -394,20 +396,20 @@ TEST(EpipoleEstimator, EpipoleAtInfinity) {
   const ev::CameraModel camera = paperCamera();
   Random rng(6, 0);
   const ev::Scene scene = randomScene(80, rng);
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     ev::EpipoleEstimator estimator(optionsFor(method));
     ev::Correspondences m;
     makeCorrespondences(scene, {4.0, 0.0, 0.0}, camera, m);
     ev::EpipoleEstimate e;
     const ev::EstimatorStats s = estimator.estimate(m, camera, e);
-    EXPECT_TRUE(s.epipole_at_infinity) << ev::toString(method);
+    EXPECT_TRUE(s.epipole_at_infinity) << method;
     EXPECT_FALSE(s.accepted());
     EXPECT_FALSE(std::isnan(e.epipoles.ecx));
     EXPECT_FALSE(std::isnan(e.epipoles.etx));
 
     makeCorrespondences(scene, {4.0, -0.5, 0.0}, camera, m);
     const ev::EstimatorStats s2 = estimator.estimate(m, camera, e);
-    EXPECT_TRUE(s2.accepted()) << ev::toString(method) << ": " << s2.refusalReason();
+    EXPECT_TRUE(s2.accepted()) << method << ": " << s2.refusalReason();
     EXPECT_NEAR(e.epipoles.ecx, eg::analyticEpipoles({4.0, -0.5, 0.0}, kAlpha).ecx, 1e-3);
   }
 }
@@ -421,7 +423,7 @@ TEST(EpipoleEstimator, EpipoleAtInfinity) {
 TEST(EpipoleEstimator, RobustMethodsWithTwentyPercentOutliers) {
   const ev::CameraModel camera = paperCamera();
   int good_8pt = -1;
-  for (EstimatorMethod method : {EstimatorMethod::FmRansac, EstimatorMethod::UsacMagsac, EstimatorMethod::Fm8Point}) {
+  for (const std::string method : {"fm_ransac", "usac_magsac", "fm_8point"}) {
     ev::EpipoleEstimator estimator(optionsFor(method, 1.5));
     Random rng(2718, 0);
     std::vector<double> errors;
@@ -447,20 +449,20 @@ TEST(EpipoleEstimator, RobustMethodsWithTwentyPercentOutliers) {
       errors.push_back(ecxAngleErrorDeg(e.epipoles.ecx, eg::analyticEpipoles(pose, kAlpha).ecx));
     }
     std::sort(errors.begin(), errors.end());
-    RecordProperty(std::string("median_deg_") + ev::toString(method), fmt(median(errors)));
-    if (method == EstimatorMethod::Fm8Point) {
+    RecordProperty(std::string("median_deg_") + method, fmt(median(errors)));
+    if (method == "fm_8point") {
       good_8pt = static_cast<int>(std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 2.0; }));
       RecordProperty("fm_8point_refused", refused);
       continue;
     }
-    EXPECT_LE(refused, 2) << ev::toString(method);
+    EXPECT_LE(refused, 2) << method;
     ASSERT_FALSE(errors.empty());
-    EXPECT_LE(median(errors), 0.5) << ev::toString(method);
-    EXPECT_LE(errors[errors.size() * 9 / 10], 2.0) << ev::toString(method);
+    EXPECT_LE(median(errors), 0.5) << method;
+    EXPECT_LE(errors[errors.size() * 9 / 10], 2.0) << method;
     // A random point lies within 1.5 px of its epipolar line with probability ~ 2 * 1.5 / 640:
     // nearly all outliers must be rejected.
     EXPECT_GE(static_cast<double>(outliers_rejected), 0.9 * static_cast<double>(outliers_total))
-        << ev::toString(method);
+        << method;
   }
   EXPECT_LE(good_8pt, 5);
 }
@@ -473,8 +475,8 @@ TEST(EpipoleEstimator, RobustMethodsWithTwentyPercentOutliers) {
 // inliers are within its threshold: never gated.
 TEST(EpipoleEstimator, ResidualGateRefusesNonRobustFitsOfOutliers) {
   const ev::CameraModel camera = paperCamera();
-  ev::EpipoleEstimator eight(optionsFor(EstimatorMethod::Fm8Point));
-  ev::EpipoleEstimator robust(optionsFor(EstimatorMethod::UsacAccurate, 2.0));
+  ev::EpipoleEstimator eight(optionsFor("fm_8point"));
+  ev::EpipoleEstimator robust(optionsFor("usac_accurate", 2.0));
   Random rng(1618, 0);
   double worst_clean = 0.0, least_outliers = 1e9;
   for (int trial = 0; trial < 40; ++trial) {
@@ -516,24 +518,24 @@ TEST(EpipoleEstimator, DeterministicAndIndependentOfBelievedFocalForFMethods) {
   ev::Correspondences m;
   makeCorrespondences(scene, pose, camera, m);
   ev::corruptCurrentPoints(m, {1.0, 0.0}, camera, rng);
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     ev::EpipoleEstimator estimator(optionsFor(method, 2.5));
     ev::EpipoleEstimate a, b, c;
     const ev::EstimatorStats sa = estimator.estimate(m, camera, a);
     const ev::EstimatorStats sb = estimator.estimate(m, camera, b);
-    EXPECT_TRUE(sa.accepted()) << ev::toString(method) << ": " << sa.refusalReason();
-    EXPECT_EQ(a.F, b.F) << ev::toString(method);
+    EXPECT_TRUE(sa.accepted()) << method << ": " << sa.refusalReason();
+    EXPECT_EQ(a.F, b.F) << method;
     EXPECT_EQ(a.epipoles.ecx, b.epipoles.ecx);
     EXPECT_EQ(sa.inliers, sb.inliers);
     EXPECT_EQ(a.inliers, b.inliers);
     const ev::EstimatorStats sc = estimator.estimate(m, believed, c);
-    ASSERT_TRUE(sc.accepted()) << ev::toString(method) << ": " << sc.refusalReason();
+    ASSERT_TRUE(sc.accepted()) << method << ": " << sc.refusalReason();
     const eg::Branch truth = eg::analyticBranch(pose);
-    EXPECT_EQ(c.branch.target_in_front, truth.target_in_front) << ev::toString(method);
-    EXPECT_EQ(c.branch.current_behind_target, truth.current_behind_target) << ev::toString(method);
-    if (method != EstimatorMethod::Essential) {
-      EXPECT_EQ(a.F, c.F) << ev::toString(method);
-      EXPECT_EQ(a.epipoles.ecx, c.epipoles.ecx) << ev::toString(method);
+    EXPECT_EQ(c.branch.target_in_front, truth.target_in_front) << method;
+    EXPECT_EQ(c.branch.current_behind_target, truth.current_behind_target) << method;
+    if (method != "essential") {
+      EXPECT_EQ(a.F, c.F) << method;
+      EXPECT_EQ(a.epipoles.ecx, c.epipoles.ecx) << method;
     }
   }
 }
@@ -542,7 +544,7 @@ TEST(EpipoleEstimator, DeterministicAndIndependentOfBelievedFocalForFMethods) {
 TEST(EpipoleEstimator, NeverNaN) {
   const ev::CameraModel camera = paperCamera();
   Random rng(13, 0);
-  for (EstimatorMethod method : kAllMethods) {
+  for (const std::string& method : kAllMethods) {
     ev::EpipoleEstimator estimator(optionsFor(method, 2.0));
     for (int trial = 0; trial < 30; ++trial) {
       const ev::Scene scene = randomScene(static_cast<std::size_t>(rng.uniformInt(60)) + 5, rng);
@@ -577,7 +579,7 @@ double quantile(std::vector<double> v, double q) {
 }
 
 ev::EstimatorOptions robustWithRefit(double refit_px) {
-  ev::EstimatorOptions o = optionsFor(EstimatorMethod::UsacAccurate, 2.0);
+  ev::EstimatorOptions o = optionsFor("usac_accurate", 2.0);
   o.min_parallax_ratio = 2.5;  // the scenario's default
   o.refit_threshold_px = refit_px;
   return o;

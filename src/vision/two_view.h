@@ -1,0 +1,86 @@
+#pragma once
+/// \file two_view.h
+/// \brief Two-view geometry on point pairs, in fixed-size double-precision linear algebra (Eigen only).
+///
+/// Internal to the vision library: the epipole estimator's pipeline and its strategies use it.
+/// Every function costs O(points) small fixed-size work (9x9 normal equations, 8x8 Levenberg-Marquardt
+/// steps, one 3x3 SVD) and allocates nothing. Points are absolute pixels (camera.h); a pair is the
+/// current image point and the target image point of one landmark; F satisfies x_t^T F x_c = 0 and a
+/// homography x_t ~ H x_c (epipole_estimator.h).
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace episervo {
+namespace vision {
+namespace two_view {
+
+/// n point pairs as two arrays: current[k] and target[k] are the images of one landmark.
+struct PointPairs {
+  const Eigen::Vector2d* current = nullptr;
+  const Eigen::Vector2d* target = nullptr;
+  std::size_t size = 0;
+};
+
+/// Hartley's normalising similarity of n points: centroid to the origin, mean distance sqrt(2).
+bool normalisingTransform(const Eigen::Vector2d* points, std::size_t n, Eigen::Matrix3d& T);
+
+/// Normalised 8-point algorithm (Hartley & Zisserman, alg. 11.1): x_t^T F x_c = 0, rank 2
+/// enforced, from the 9x9 normal equations A^T A (no allocation). False below 8 pairs or on
+/// coincident points.
+bool eightPoint(const PointPairs& pairs, Eigen::Matrix3d& F);
+
+/// Squared Sampson distance [px^2] of one pair to x_t^T F x_c = 0: the first-order distance of
+/// the 4-vector (u_c, v_c, u_t, v_t) to the variety of F.
+double sampsonSquared(const Eigen::Matrix3d& F, const Eigen::Vector2d& current, const Eigen::Vector2d& target);
+
+/// RMS Sampson distance [px] of the pairs to F (0 for no pairs).
+double sampsonRms(const Eigen::Matrix3d& F, const PointPairs& pairs);
+
+/// RMS Sampson distance [px] of the pairs to the homography x_t ~ H x_c: the same first-order
+/// distance in (u_c, v_c, u_t, v_t) as for F, so that the two compare whatever the magnification
+/// of H (a homography is a codimension-2 model: for pure noise its squared distance is about twice
+/// that of F). False if H is unusable at some pair.
+bool homographySampsonRms(const Eigen::Matrix3d& H, const PointPairs& pairs, double& rms);
+
+/// Work buffers of leastSquaresHomography(): the points in single precision (they keep their capacity).
+struct HomographyBuffers {
+  std::vector<Eigen::Vector2f> current, target;
+};
+
+/// The least-squares homography x_t ~ H x_c of cv::findHomography(current, target, 0), computed the
+/// same way in fixed-size algebra: the points rounded to single precision (as OpenCV does), the
+/// DLT on points normalised per axis (centroid, mean absolute deviation) from the 9x9 normal
+/// equations, then at most 10 Levenberg-Marquardt iterations on the transfer error in the target
+/// image with OpenCV's damping schedule (h_33 = 1 fixed; 8x8 normal equations accumulated point by
+/// point). H(2,2) = 1. False below 4 pairs or when the points do not spread.
+bool leastSquaresHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
+
+/// The two stages of leastSquaresHomography(): the DLT (which also fills \p buffers), and the
+/// Levenberg-Marquardt refinement of H on the points of \p buffers.
+bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
+bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H);
+
+/// A relative pose from an essential matrix: X_t = R X_c + t, |t| = 1.
+struct RelativePose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  std::size_t in_front = 0;  ///< pairs in front of both cameras (and closer than max_depth)
+};
+
+/// Cheirality, as cv::recoverPose(E, current, target, K, R, t, max_depth, mask) decides it, without
+/// triangulating: E is decomposed once (one 3x3 SVD) into its four (R, t) candidates, and each
+/// pair's depths along its two rays come from the 2x2 least-squares system of
+/// lambda_t K^-1 x_t = lambda_c R K^-1 x_c + t (the closest points of the two rays). A pair counts
+/// for a candidate when both depths are in (0, max_depth) (depths in baselines, |t| = 1). The
+/// candidate with the most pairs wins, ties resolved in OpenCV's order ((R1, t), (R2, t), (R1, -t),
+/// (R2, -t)). \p mask, if not null, is ANDed with the winner's per-pair result (as recoverPose's
+/// mask). False when E is not finite.
+bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointPairs& pairs, double max_depth,
+                RelativePose& pose, std::uint8_t* mask);
+
+}  // namespace two_view
+}  // namespace vision
+}  // namespace episervo

@@ -1,0 +1,165 @@
+// The fast decisions (fixed-size Eigen: DLT + LM homography, cheirality from one SVD of E) decide
+// as the OpenCV reference (cv::findHomography, cv::recoverPose) on recorded frames of shipped
+// scenarios: every camera frame of the runs below, regenerated here (the runs are deterministic),
+// then estimated twice with the same options, once per EstimatorOptions::decisions.
+//
+// Agreement asserted, frame by frame: the flags (degenerate, branch_ambiguous, high_residual,
+// epipole_at_infinity, too_few_points, wrong_shape, accepted), the branch, the rotation-only decision
+// of the sensor (sim::headingFromInfiniteHomography on the degenerate frames), the epipoles, and
+// within tolerances the heading of a rotation-only frame and the parallax ratio (tolerances below).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "episervo/io/scenario_yaml.h"
+#include "episervo/io/scene_yaml.h"
+#include "episervo/sim/epipole_sensor.h"
+#include "episervo/sim/simulation.h"
+#include "episervo/vision/epipole_estimator.h"
+
+namespace ev = episervo::vision;
+namespace es = episervo::sim;
+
+namespace {
+
+const std::string kSource = EPISERVO_SOURCE_DIR;
+
+/// The estimator options of the sensor (sim/epipole_sensor.h), with the given decisions.
+ev::EstimatorOptions optionsOf(const es::EpipolesConfig& c, ev::Decisions decisions) {
+  ev::EstimatorOptions o = es::estimatorOptions(c);
+  o.decisions = decisions;
+  return o;
+}
+
+struct Recorded {
+  std::vector<ev::Correspondences> frames;
+  es::Scenario scenario;
+};
+
+/// Every \p stride-th camera frame's correspondences of one run (frozen images excluded: they are not estimated).
+Recorded record(const std::string& scenario_file, const std::vector<std::string>& overrides, int stride) {
+  Recorded rec;
+  rec.scenario = episervo::io::loadScenario(kSource + "/config/scenarios/" + scenario_file, overrides);
+  const ev::Scene scene = episervo::io::loadScene(rec.scenario.scene);
+  es::Simulation sim(rec.scenario, &scene);
+  es::StepRecord r;
+  for (long frame = 0; sim.step(r);) {
+    if (r.estimate.frame && !(r.estimate.flags & es::kFlagFrozenImage) && frame++ % stride == 0)
+      rec.frames.push_back(sim.sensor()->lastCorrespondences());
+  }
+  return rec;
+}
+
+struct Tally {
+  int frames = 0, accepted = 0, degenerate = 0, rotation_only = 0, ambiguous = 0, high_residual = 0;
+  double worst_heading = 0.0, worst_ratio = 0.0, worst_far_ratio = 0.0;
+};
+
+void compareDecisions(const std::string& name, const Recorded& rec, Tally& tally) {
+  const es::Scenario& sc = rec.scenario;
+  const double alpha_e = sc.controller.focal_mm / sc.camera.pixel_mm;
+  const ev::CameraModel believed(alpha_e, alpha_e, sc.camera.image_size_px[0], sc.camera.image_size_px[1]);
+  ev::EpipoleEstimator reference(optionsOf(sc.epipoles, ev::Decisions::OpenCv));
+  ev::EpipoleEstimator fast(optionsOf(sc.epipoles, ev::Decisions::Fast));
+  ev::EpipoleEstimate a, b;
+  for (std::size_t k = 0; k < rec.frames.size(); ++k) {
+    const ev::EstimatorStats sa = reference.estimate(rec.frames[k], believed, a);
+    const ev::EstimatorStats sb = fast.estimate(rec.frames[k], believed, b);
+    const std::string where = name + " frame " + std::to_string(k);
+    ++tally.frames;
+    ASSERT_EQ(sa.too_few_points, sb.too_few_points) << where;
+    ASSERT_EQ(sa.wrong_shape, sb.wrong_shape) << where;
+    if (sa.too_few_points || sa.wrong_shape) continue;
+    EXPECT_EQ(sa.high_residual, sb.high_residual) << where;
+    EXPECT_EQ(sa.degenerate, sb.degenerate)
+        << where << ": parallax ratio " << sa.parallax_ratio << " vs " << sb.parallax_ratio << ", homography RMS "
+        << sa.homography_rms_px << " vs " << sb.homography_rms_px;
+    EXPECT_EQ(sa.epipole_at_infinity, sb.epipole_at_infinity) << where;
+    EXPECT_EQ(sa.branch_ambiguous, sb.branch_ambiguous)
+        << where << ": in front " << sa.cheirality_inliers << " vs " << sb.cheirality_inliers << " of " << sa.inliers;
+    EXPECT_EQ(sa.cheirality_inliers, sb.cheirality_inliers) << where;
+    EXPECT_EQ(a.branch.target_in_front, b.branch.target_in_front) << where;
+    EXPECT_EQ(a.branch.current_behind_target, b.branch.current_behind_target) << where;
+    EXPECT_EQ(sa.accepted(), sb.accepted()) << where;
+    // The model is the same code in both: the epipoles are bit for bit the same.
+    EXPECT_EQ(a.epipoles.ecx, b.epipoles.ecx) << where;
+    EXPECT_EQ(a.epipoles.etx, b.epipoles.etx) << where;
+    // The parallax ratio. Near the thresholds the fast homography is refined as OpenCV's (the same
+    // Levenberg-Marquardt steps from the same DLT, the points rounded to float as OpenCV does): the
+    // homographies then differ by rounding, amplified in the iterations that stop short of
+    // convergence (10 at most): 1e-5 relative on the ratio (measured: 2e-8). Far from them (the DLT's
+    // ratio and RMS at least twice the thresholds) the fast one keeps the DLT: the refinement is then
+    // skipped because it cannot move the ratio by a factor 2 (the decision's margin): 0.5 (measured
+    // on these frames: at most 20 %, outliers_demo). 1.8 = 2 / 1.1 separates the two cases (the
+    // refined ratio below 1.8 x the threshold puts the DLT's below 2 x: refined).
+    const bool near = sa.parallax_ratio < 1.8 * sc.epipoles.min_parallax_ratio ||
+                      sa.homography_rms_px < 1.8 * sc.epipoles.min_parallax_px;
+    const double ratio_error = std::fabs(sb.parallax_ratio / sa.parallax_ratio - 1.0);
+    EXPECT_LT(ratio_error, near ? 1e-5 : 0.5) << where << ": " << sa.parallax_ratio << " vs " << sb.parallax_ratio;
+    if (near)
+      tally.worst_ratio = std::max(tally.worst_ratio, ratio_error);
+    else
+      tally.worst_far_ratio = std::max(tally.worst_far_ratio, ratio_error);
+    tally.accepted += sa.accepted();
+    tally.degenerate += sa.degenerate;
+    tally.ambiguous += sa.branch_ambiguous;
+    tally.high_residual += sa.high_residual;
+    if (sa.degenerate && !sa.high_residual) {
+      // The sensor's rotation-only measurement (sim/epipole_sensor.cpp) from each homography.
+      double phi_a = 0.0, phi_b = 0.0;
+      const bool ra = es::headingFromInfiniteHomography(a.H, believed.K(), sc.epipoles.rotation_tolerance, phi_a);
+      const bool rb = es::headingFromInfiniteHomography(b.H, believed.K(), sc.epipoles.rotation_tolerance, phi_b);
+      EXPECT_EQ(ra, rb) << where;
+      if (ra && rb) {
+        ++tally.rotation_only;
+        // Same reasoning as the ratio: 1e-7 on the entries of K^-1 H K is 1e-7 rad of heading.
+        EXPECT_LT(std::fabs(phi_a - phi_b), 1e-6) << where;
+        tally.worst_heading = std::max(tally.worst_heading, std::fabs(phi_a - phi_b));
+      }
+    }
+  }
+}
+
+struct Case {
+  const char* name;
+  const char* scenario;
+  std::vector<std::string> overrides;
+  int stride = 1;  ///< every stride-th frame (OpenCV's robust methods cost ~1 ms a frame)
+};
+
+class DecisionsAgreement : public ::testing::TestWithParam<Case> {};
+
+TEST_P(DecisionsAgreement, FastDecidesAsOpenCv) {
+  const Case& c = GetParam();
+  const Recorded rec = record(c.scenario, c.overrides, c.stride);
+  ASSERT_GT(rec.frames.size(), 100u);
+  Tally tally;
+  compareDecisions(c.name, rec, tally);
+  std::printf(
+      "%s: %d frames, %d accepted, %d degenerate (%d rotation-only), %d ambiguous, %d high residual; "
+      "worst heading difference %.3g rad, parallax ratio %.3g relative near the thresholds, %.3g far\n",
+      c.name, tally.frames, tally.accepted, tally.degenerate, tally.rotation_only, tally.ambiguous, tally.high_residual,
+      tally.worst_heading, tally.worst_ratio, tally.worst_far_ratio);
+  RecordProperty("frames", tally.frames);
+  RecordProperty("degenerate", tally.degenerate);
+}
+
+const std::string kRoom = "scene=" + kSource + "/scenes/default.yaml";
+
+INSTANTIATE_TEST_SUITE_P(
+    ShippedScenarios, DecisionsAgreement,
+    ::testing::Values(
+        Case{"fig2_a_room", "fig2_a.yaml", {"epipoles.source=estimated", kRoom}},
+        Case{"fig2_c_room", "fig2_c.yaml", {"epipoles.source=estimated", kRoom}},
+        Case{"fig2_a_room_sigma1", "fig2_a.yaml", {"epipoles.source=estimated", kRoom, "camera.noise_px=1"}},
+        Case{"fig6_noise_cloud", "fig6_noise.yaml", {}},
+        Case{"depth_correction_noise_cloud", "depth_correction_noise.yaml", {}},
+        // A robust method with the re-classification of all points (its cheirality masks).
+        Case{"outliers_demo_refit", "outliers_demo.yaml", {"epipoles.refit_threshold_px=1.5", "sim.duration_s=60"}, 6},
+        Case{"faults_demo", "faults_demo.yaml", {}, 6}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
