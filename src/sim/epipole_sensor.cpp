@@ -74,7 +74,12 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
   matches_.current.reserve(n);
   matches_.target.reserve(n);
   matches_.is_outlier.reserve(n);
+  estimator_.reserve(n);  // no allocation in a frame, whatever the number of points seen
+  estimate_.inliers.reserve(n);
+  frozen_monitor_.reserve(2 * n);
   if (third_view_) {
+    estimator_initial_.reserve(n);
+    estimate_initial_.inliers.reserve(n);
     for (vision::ImagePoints* p : {&initial_, &current_corrupted_}) {
       p->ids.reserve(n);
       p->pixels.reserve(n);

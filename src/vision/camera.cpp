@@ -4,9 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <visp3/core/vpMeterPixelConversion.h>
-#include <visp3/core/vpPoint.h>
-
 namespace episervo {
 namespace vision {
 
@@ -15,6 +12,57 @@ void requirePositive(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value))
     throw std::invalid_argument(std::string("CameraModel: ") + name + " must be positive and finite, got " +
                                 std::to_string(value));
+}
+
+/// cMw as plain numbers: rotation r and translation t, X_c = r X_w + t.
+struct Rigid {
+  double r[3][3];
+  double t[3];
+};
+
+Rigid rigidOf(const vpHomogeneousMatrix& cMw) {
+  Rigid m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m.r[i][j] = cMw[i][j];
+    m.t[i] = cMw[i][3];
+  }
+  return m;
+}
+
+/// geometry::worldPoseInCamera(pose) = cameraPoseInWorld(pose).inverse() without a ViSP object (its
+/// matrices allocate), with ViSP's arithmetic: wRc = [c 0 -s; 0 1 0; s 0 c], cRw = wRc^T, and
+/// t = -(cRw t_w) summed over the columns in order (vpHomogeneousMatrix::inverse,
+/// vpRotationMatrix * vpTranslationVector). Tested bit for bit against geometry::worldPoseInCamera.
+Rigid rigidOf(const geometry::Pose2& pose) {
+  const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+  const double wRc[3][3] = {{c, 0.0, -s}, {0.0, 1.0, 0.0}, {s, 0.0, c}};
+  const double tw[3] = {pose.x, 0.0, pose.z};
+  Rigid m;
+  for (int i = 0; i < 3; ++i) {
+    double p = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      m.r[i][j] = wRc[j][i];
+      p += m.r[i][j] * tw[j];
+    }
+    m.t[i] = -p;
+  }
+  return m;
+}
+
+/// ViSP's pinhole without distortion, operation for operation: vpPoint::changeFrame (the
+/// homogeneous row of cMw is (0, 0, 0, 1), so w = 1 and the division by it is exact),
+/// vpPoint::projection (x = X (1 / Z), y = Y (1 / Z)) and vpMeterPixelConversion::convertPoint
+/// (u = x p_x + u_0, v = y p_y + v_0). False in the principal plane (Z = 0).
+inline bool projectRigid(const Rigid& m, const double p[3], double px, double py, double u0, double v0,
+                         Eigen::Vector2d& pixel, double& depth) {
+  const double X = m.r[0][0] * p[0] + m.r[0][1] * p[1] + m.r[0][2] * p[2] + m.t[0];
+  const double Y = m.r[1][0] * p[0] + m.r[1][1] * p[1] + m.r[1][2] * p[2] + m.t[1];
+  const double Z = m.r[2][0] * p[0] + m.r[2][1] * p[1] + m.r[2][2] * p[2] + m.t[2];
+  if (Z == 0.0) return false;
+  const double d = 1.0 / Z;
+  pixel = {(X * d) * px + u0, (Y * d) * py + v0};
+  depth = Z;
+  return true;
 }
 
 void requireIncreasing(const std::vector<int>& ids, const char* which) {
@@ -50,17 +98,8 @@ Eigen::Vector2d CameraModel::toCentred(const Eigen::Vector2d& pixel) const {
 
 bool projectPoint(const Eigen::Vector3d& point_w, const vpHomogeneousMatrix& cMw, const CameraModel& camera,
                   Eigen::Vector2d& pixel, double& depth) {
-  vpPoint point;
-  point.setWorldCoordinates(point_w.x(), point_w.y(), point_w.z());
-  vpColVector cP;
-  point.changeFrame(cMw, cP);
-  if (cP[2] == 0.0) return false;  // principal plane: no finite image
-  point.project(cMw);
-  double u = 0.0, v = 0.0;
-  vpMeterPixelConversion::convertPoint(camera.parameters(), point.get_x(), point.get_y(), u, v);
-  pixel = {u, v};
-  depth = point.get_Z();
-  return true;
+  const double p[3] = {point_w.x(), point_w.y(), point_w.z()};
+  return projectRigid(rigidOf(cMw), p, camera.alphaX(), camera.alphaY(), camera.u0(), camera.v0(), pixel, depth);
 }
 
 void ImagePoints::clear() {
@@ -69,33 +108,36 @@ void ImagePoints::clear() {
   depths.clear();
 }
 
-void projectLandmarks(const Scene& scene, const vpHomogeneousMatrix& cMw, const CameraModel& camera,
-                      ImagePoints& out, const ProjectionOptions& options) {
+namespace {
+void projectScene(const Scene& scene, const Rigid& m, const CameraModel& camera, ImagePoints& out,
+                  const ProjectionOptions& options) {
   if (!(options.near_m > 0.0)) throw std::invalid_argument("projectLandmarks: near_m must be > 0");
   out.clear();
   const std::size_t n = scene.landmarks.size();
   out.ids.reserve(n);
   out.pixels.reserve(n);
   out.depths.reserve(n);
-  // Camera-frame depth first (cheap), so points behind the camera never reach the projection.
-  const double r20 = cMw[2][0], r21 = cMw[2][1], r22 = cMw[2][2], t2 = cMw[2][3];
+  const double px = camera.alphaX(), py = camera.alphaY(), u0 = camera.u0(), v0 = camera.v0();
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = scene.landmarks[i].position;
-    const double z = r20 * p[0] + r21 * p[1] + r22 * p[2] + t2;
-    if (!(z > options.near_m)) continue;
     Eigen::Vector2d pixel;
     double depth = 0.0;
-    if (!projectPoint({p[0], p[1], p[2]}, cMw, camera, pixel, depth)) continue;
-    if (!camera.contains(pixel)) continue;
+    if (!projectRigid(m, scene.landmarks[i].position.data(), px, py, u0, v0, pixel, depth)) continue;
+    if (!(depth > options.near_m) || !camera.contains(pixel)) continue;
     out.ids.push_back(static_cast<int>(i));
     out.pixels.push_back(pixel);
     out.depths.push_back(depth);
   }
 }
+}  // namespace
 
-void projectLandmarks(const Scene& scene, const geometry::Pose2& pose, const CameraModel& camera,
-                      ImagePoints& out, const ProjectionOptions& options) {
-  projectLandmarks(scene, geometry::worldPoseInCamera(pose), camera, out, options);
+void projectLandmarks(const Scene& scene, const vpHomogeneousMatrix& cMw, const CameraModel& camera, ImagePoints& out,
+                      const ProjectionOptions& options) {
+  projectScene(scene, rigidOf(cMw), camera, out, options);
+}
+
+void projectLandmarks(const Scene& scene, const geometry::Pose2& pose, const CameraModel& camera, ImagePoints& out,
+                      const ProjectionOptions& options) {
+  projectScene(scene, rigidOf(pose), camera, out, options);
 }
 
 void Correspondences::clear() {

@@ -115,8 +115,48 @@ struct SinglePairs {
   std::size_t size = 0;
 };
 
-/// DLT on single-precision points normalised per axis (HomographyEstimatorCallback::runKernel).
-bool homographyDlt(const SinglePairs& pairs, Eigen::Matrix3d& H) {
+/// The unit eigenvector h = (h1, h2, h3) of the smallest eigenvalue lambda of the DLT's normal
+/// matrix N = [S1 0 -Sx; 0 S1 -Sy; -Sx -Sy Sxy] (3x3 blocks), from 3x3 algebra: N h = lambda h gives
+/// h1 = (S1 - lambda I)^-1 Sx h3, h2 = (S1 - lambda I)^-1 Sy h3 and C(lambda) h3 = 0 with the Schur
+/// complement C(lambda) = Sxy - lambda I - Sx (S1 - lambda I)^-1 Sx - Sy (S1 - lambda I)^-1 Sy. Newton
+/// on the smallest eigenvalue mu of C (d mu / d lambda = -(1 + |h1|^2 + |h2|^2) for a unit h3) from
+/// lambda = 0; lambda stays below the eigenvalues of S1 (interlacing: lambda_1(N) <= lambda_1(S1)), by a
+/// large factor for image points (the homography's residual against the points' spread). False
+/// (use the 9x9 eigen solver) if it does not settle within 8 steps or nears S1's spectrum.
+bool smallestBySchurComplement(const Eigen::Matrix3d& S1, const Eigen::Matrix3d& Sx, const Eigen::Matrix3d& Sy,
+                               const Eigen::Matrix3d& Sxy, Eigen::Matrix<double, 9, 1>& h) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> s1;
+  s1.computeDirect(S1, Eigen::EigenvaluesOnly);
+  const double s1_min = s1.eigenvalues()(0);
+  if (!(s1_min > 0.0)) return false;
+  double lambda = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Matrix3d inverse = (S1 - lambda * Eigen::Matrix3d::Identity()).inverse();  // closed form, 3x3
+    const Eigen::Matrix3d Bx = inverse * Sx, By = inverse * Sy;
+    Eigen::Matrix3d C = Sxy - lambda * Eigen::Matrix3d::Identity() - Sx * Bx - Sy * By;
+    C = 0.5 * (C + C.transpose()).eval();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> c;
+    c.computeDirect(C);
+    const Eigen::Vector3d h3 = c.eigenvectors().col(0);
+    const Eigen::Vector3d h1 = Bx * h3, h2 = By * h3;
+    const double slope = 1.0 + h1.squaredNorm() + h2.squaredNorm();
+    const double step = c.eigenvalues()(0) / slope;
+    lambda += step;
+    if (!std::isfinite(lambda) || lambda > 0.5 * s1_min) return false;
+    // Settled: the step is rounding (relative to lambda, or to S1's scale for an exact homography, lambda ~ 0).
+    if (std::fabs(step) <= 1e-13 * std::fabs(lambda) + 1e-15 * s1_min) {
+      h << h1, h2, h3;
+      h /= std::sqrt(slope);
+      return h.allFinite();
+    }
+  }
+  return false;
+}
+
+/// DLT on single-precision points normalised per axis (HomographyEstimatorCallback::runKernel). The
+/// smallest eigenvector of the normal matrix by the 9x9 eigen solver when \p exact (the start of the
+/// refinement, which follows OpenCV's path closely only from OpenCV's DLT), else by its Schur complement.
+bool homographyDlt(const SinglePairs& pairs, bool exact, Eigen::Matrix3d& H) {
   const std::size_t n = pairs.size;
   const double count = static_cast<double>(n);
   double cMx = 0.0, cMy = 0.0, cmx = 0.0, cmy = 0.0;  // M: current, m: target (OpenCV's names)
@@ -166,14 +206,17 @@ bool homographyDlt(const SinglePairs& pairs, Eigen::Matrix3d& H) {
     m.triangularView<Eigen::StrictlyLower>() = m.transpose();
     return m;
   };
-  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
-  normal.block<3, 3>(0, 0) = normal.block<3, 3>(3, 3) = symmetric(S1);
-  normal.block<3, 3>(0, 6) = normal.block<3, 3>(6, 0) = -symmetric(Sx);
-  normal.block<3, 3>(3, 6) = normal.block<3, 3>(6, 3) = -symmetric(Sy);
-  normal.block<3, 3>(6, 6) = symmetric(Sxy);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(normal);
-  if (eig.info() != Eigen::Success) return false;
-  const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);  // smallest eigenvalue
+  Eigen::Matrix<double, 9, 1> h;
+  if (!(!exact && smallestBySchurComplement(symmetric(S1), symmetric(Sx), symmetric(Sy), symmetric(Sxy), h))) {
+    Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
+    normal.block<3, 3>(0, 0) = normal.block<3, 3>(3, 3) = symmetric(S1);
+    normal.block<3, 3>(0, 6) = normal.block<3, 3>(6, 0) = -symmetric(Sx);
+    normal.block<3, 3>(3, 6) = normal.block<3, 3>(6, 3) = -symmetric(Sy);
+    normal.block<3, 3>(6, 6) = symmetric(Sxy);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(normal);
+    if (eig.info() != Eigen::Success) return false;
+    h = eig.eigenvectors().col(0);  // smallest eigenvalue
+  }
   Eigen::Matrix3d H0;
   H0 << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
   Eigen::Matrix3d inv_norm_target, norm_current;
@@ -325,12 +368,13 @@ bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::M
     buffers.current.push_back(pairs.current[i].cast<float>());
     buffers.target.push_back(pairs.target[i].cast<float>());
   }
-  return homographyDlt({buffers.current.data(), buffers.target.data(), pairs.size}, H);
+  return homographyDlt({buffers.current.data(), buffers.target.data(), pairs.size}, false, H);
 }
 
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H) {
-  const std::size_t n = buffers.current.size();
-  if (n > kMinPointsH) refineHomography({buffers.current.data(), buffers.target.data(), n}, H);
+  const SinglePairs single{buffers.current.data(), buffers.target.data(), buffers.current.size()};
+  if (single.size < kMinPointsH || !homographyDlt(single, true, H)) return false;
+  if (single.size > kMinPointsH) refineHomography(single, H);
   return H.allFinite();
 }
 
@@ -399,43 +443,49 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
   W << 0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0;
   const Eigen::Matrix3d R[2] = {U * W * V.transpose(), U * W.transpose() * V.transpose()};
   const Eigen::Vector3d t = U.col(2);
-  const double fx = K(0, 0), fy = K(1, 1), cx = K(0, 2), cy = K(1, 2);
+  const double fx = K(0, 0), fy = K(1, 1), cx = K(0, 2), cy = K(1, 2), ifx = 1.0 / fx, ify = 1.0 / fy;
   auto inside = [max_depth](double depth) { return depth > 0.0 && depth < max_depth; };
   // Bit k of code: the pair is in front of both cameras for candidate k = (R1, t), (R2, t), (R1, -t), (R2, -t).
   std::size_t good[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < pairs.size; ++i) {
     if (mask && !mask[i]) continue;
-    const Eigen::Vector3d fc((pairs.current[i].x() - cx) / fx, (pairs.current[i].y() - cy) / fy, 1.0);
-    const Eigen::Vector3d ft((pairs.target[i].x() - cx) / fx, (pairs.target[i].y() - cy) / fy, 1.0);
+    // Normalised camera coordinates K^-1 x (by multiplication; the triangulation below divides, as OpenCV).
+    const Eigen::Vector3d fc((pairs.current[i].x() - cx) * ifx, (pairs.current[i].y() - cy) * ify, 1.0);
+    const Eigen::Vector3d ft((pairs.target[i].x() - cx) * ifx, (pairs.target[i].y() - cy) * ify, 1.0);
+    const double aa = fc.squaredNorm(), bb = ft.squaredNorm();  // |R fc| = |fc|
     std::uint8_t code = 0;
     for (int r = 0; r < 2; ++r) {
       // The closest points of the two rays: lambda_t ft = lambda_c a + t with a = R fc, in least
-      // squares, the 2x2 normal equations [a.a  -a.ft; -a.ft  ft.ft] (lambda_c, lambda_t) = (-a.t, ft.t).
-      // Both depths change sign with t, so one solve serves (R, t) and (R, -t).
+      // squares, the 2x2 normal equations [a.a  -a.ft; -a.ft  ft.ft] (lambda_c, lambda_t) = (-a.t, ft.t):
+      // lambda_c = Nc / D, lambda_t = Nt / D. Both depths change sign with t, so one solve serves
+      // (R, t) and (R, -t). Everything below is kept free of divisions (D > 0 for rays that are not parallel).
       const Eigen::Vector3d a = R[r] * fc;
-      const double aa = a.dot(a), ab = a.dot(ft), bb = ft.dot(ft), at = a.dot(t), bt = ft.dot(t);
-      const double det = aa * bb - ab * ab;
-      const double lambda_c = (-at * bb + ab * bt) / det;  // depth in the current camera (fc_z = 1)
-      const double lambda_t = (aa * bt - ab * at) / det;   // depth in the target camera (ft_z = 1)
-      // OpenCV's linear triangulation lands elsewhere along the rays, within about the gap between
-      // them divided by the sine of their angle (the depth's uncertainty); where that can put a
-      // depth on the other side of 0 or max_depth, its decision is computed as OpenCV's (below).
-      // Over 6 million pairs of shipped-scenario frames (noise-free and sigma = 1 px) the two
-      // decisions differed only within 0.93 uncertainties of a threshold; the margin is 4.
-      const double gap = (lambda_t * ft - lambda_c * a - t).norm();
-      const double sin_angle = std::sqrt(std::max(det, 0.0) / (aa * bb));
-      const double uc = gap / (std::sqrt(aa) * sin_angle), ut = gap / (std::sqrt(bb) * sin_angle);
-      constexpr double kMargin = 4.0;
-      const double margin =
-          std::min({std::fabs(lambda_c) / uc, std::fabs(lambda_t) / ut, std::fabs(std::fabs(lambda_c) - max_depth) / uc,
-                    std::fabs(std::fabs(lambda_t) - max_depth) / ut});
+      const double ab = a.dot(ft), at = a.dot(t), bt = ft.dot(t);
+      const double D = aa * bb - ab * ab;
+      const double Nc = ab * bt - at * bb, Nt = aa * bt - ab * at;
+      // OpenCV's linear triangulation lands elsewhere along the rays, within about the gap g between
+      // them divided by the sine of their angle: the depths' uncertainties u_c^2 = g^2 bb / D,
+      // u_t^2 = g^2 aa / D. Where that can put a depth on the other side of 0 or max_depth, the pair is
+      // decided as OpenCV decides it (below). Over 6 million pairs of shipped-scenario frames
+      // (noise-free and sigma = 1 px) the two decisions differed only within 0.93 uncertainties of a
+      // threshold; the margin is 4. In terms of the unnormalised quantities (g2 = g^2 D^2), "more than
+      // k u_c from 0 and from max_depth" is Nc^2 D > k^2 g2 bb and (|Nc| - max_depth D)^2 D > k^2 g2 bb.
+      const double g2 = (Nt * ft - Nc * a - D * t).squaredNorm();
+      constexpr double kMargin2 = 4.0 * 4.0;
+      const double uc2 = kMargin2 * g2 * bb, ut2 = kMargin2 * g2 * aa;
+      const double dc = std::fabs(Nc) - max_depth * D, dt = std::fabs(Nt) - max_depth * D;
+      const bool certain = D > 0.0 && Nc * Nc * D > uc2 && dc * dc * D > uc2 && Nt * Nt * D > ut2 && dt * dt * D > ut2;
       bool plus, minus;
-      if (margin > kMargin) {  // NaN (parallel rays) fails this test too
-        plus = inside(lambda_c) && inside(lambda_t);
-        minus = inside(-lambda_c) && inside(-lambda_t);
+      if (certain) {  // NaN fails this test too
+        const bool within = dc < 0.0 && dt < 0.0;
+        plus = within && Nc > 0.0 && Nt > 0.0;
+        minus = within && Nc < 0.0 && Nt < 0.0;
       } else {
+        const Eigen::Vector3d fc_cv((pairs.current[i].x() - cx) / fx, (pairs.current[i].y() - cy) / fy, 1.0);
+        const Eigen::Vector3d ft_cv((pairs.target[i].x() - cx) / fx, (pairs.target[i].y() - cy) / fy, 1.0);
+        const double lambda_c = Nc / D;
         const Eigen::Vector4d start(lambda_c * fc.x(), lambda_c * fc.y(), lambda_c, 1.0);
-        const DltDepths d = dltDepths(fc, ft, R[r], t, start.allFinite() ? start : Eigen::Vector4d(0, 0, 1, 0));
+        const DltDepths d = dltDepths(fc_cv, ft_cv, R[r], t, start.allFinite() ? start : Eigen::Vector4d(0, 0, 1, 0));
         plus = d.zw > 0.0 && d.current < max_depth && inside(d.target);
         minus = d.zw < 0.0 && -d.current < max_depth && inside(-d.target);
       }

@@ -58,8 +58,11 @@ struct HomographyBuffers {
 /// point). H(2,2) = 1. False below 4 pairs or when the points do not spread.
 bool leastSquaresHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
 
-/// The two stages of leastSquaresHomography(): the DLT (which also fills \p buffers), and the
-/// Levenberg-Marquardt refinement of H on the points of \p buffers.
+/// The two stages of leastSquaresHomography(). dltHomography(): the DLT alone, its normal matrix's
+/// smallest eigenvector found from its 3x3 Schur complement (cheap; the 9x9 eigen solver if that does
+/// not settle); it fills \p buffers. refineHomography(): from the points of \p buffers, the DLT with
+/// the 9x9 eigen solver (the start OpenCV's refinement follows closely) and the Levenberg-Marquardt
+/// refinement; H is overwritten.
 bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H);
 

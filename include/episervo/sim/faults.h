@@ -116,6 +116,8 @@ public:
   bool update(const double* data, std::size_t n, const geometry::Pose2& pose);
   /// The current image points of \p matches.
   bool update(const vision::Correspondences& matches, const geometry::Pose2& pose);
+  /// Room for frames of up to \p n values, so that update() allocates nothing.
+  void reserve(std::size_t n) { previous_.reserve(n); }
 
 private:
   std::vector<double> previous_;

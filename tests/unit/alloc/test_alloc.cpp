@@ -36,9 +36,11 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "episervo/control/epipolar_smc_task.h"
 #include "episervo/geometry/epipoles.h"
+#include "episervo/io/scenario_yaml.h"
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
@@ -192,7 +194,8 @@ std::string censusText(long frames) {
     void* f = site->function;
     std::string name = stackText(&f, 1);
     out << "  " << static_cast<double>(site->count) / static_cast<double>(frames) << " per frame in"
-        << name.substr(name.find(' ', 2)) << "    example stack:\n" << stackText(site->stack, std::min(site->depth, 12), 3);
+        << name.substr(name.find(' ', 2)) << "    example stack:\n"
+        << stackText(site->stack, std::min(site->depth, 12), 3);
   }
   if (t_unattributed) out << "  " << t_unattributed << " not attributed\n";
   return out.str();
@@ -378,10 +381,8 @@ es::Scenario analyticScenario(const eg::Pose2& pose) {
 // The whole loop of Simulation::step with one preallocated StepRecord: Fig. 2 (a, b, c) and
 // Fig. 4 (a singular start), analytic epipoles, 120 s at 10 ms; the first 10 periods are warm-up.
 TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
-  const eg::Pose2 starts[] = {{-3.0, -8.0, -30.0 * kDeg},
-                              {-4.0, -14.0, 0.0},
-                              {7.0, -18.0, 9.0 * kDeg},
-                              {-5.0, -12.0, std::atan2(-5.0, 12.0)}};
+  const eg::Pose2 starts[] = {
+      {-3.0, -8.0, -30.0 * kDeg}, {-4.0, -14.0, 0.0}, {7.0, -18.0, 9.0 * kDeg}, {-5.0, -12.0, std::atan2(-5.0, 12.0)}};
   for (const auto& start : starts) {
     es::Simulation sim(analyticScenario(start));
     es::StepRecord r;
@@ -394,8 +395,8 @@ TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
       counted = counting.counters();
     }
     EXPECT_EQ(steps, 12001 - 10);
-    EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg << "): "
-                                  << counted.news << " operator new, " << counted.mallocs << " malloc\n"
+    EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg
+                                  << "): " << counted.news << " operator new, " << counted.mallocs << " malloc\n"
                                   << firstAllocationStack();
   }
 }
@@ -417,52 +418,65 @@ TEST(Allocations, RunAllocationsDoNotGrowWithTheDuration) {
     }
     EXPECT_EQ(rows, static_cast<long>(durations[k] / 0.01 + 0.5) + 1);
   }
-  EXPECT_EQ(counts[0], counts[1]) << "20 s: " << counts[0] << ", 120 s: " << counts[1] << "\n" << firstAllocationStack();
+  EXPECT_EQ(counts[0], counts[1]) << "20 s: " << counts[0] << ", 120 s: " << counts[1] << "\n"
+                                  << firstAllocationStack();
 }
 
-// Estimated epipoles (scenes/default.yaml, sigma = 1 px, 2 s = 60 frames): a camera frame
-// allocates (the projection builds ViSP objects per landmark, OpenCV's estimator allocates its
-// matrices), the periods between frames must not. The allocations per frame and their sites
-// (innermost episervo-side caller, with an example stack) are printed and recorded as test
-// properties; only the periods between frames are held to zero.
-TEST(Allocations, EstimatedSourceAllocatesOnlyAtCameraFrames) {
-  const episervo::vision::Scene scene = episervo::io::loadScene(std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml");
-  es::Scenario sc = analyticScenario({-3.0, -8.0, -30.0 * kDeg});
-  sc.epipoles.source = es::EpipolesConfig::Source::Estimated;
-  sc.camera.noise_px = 1.0;
-  sc.sim.duration_s = 2.0;
+// Estimated epipoles: a whole run after its first frame (taken when the Simulation is built) allocates
+// nothing: the projection (R p + t, no vpPoint), the matching, the noise, the estimator (fm_8point and
+// the fast decisions) and the sensor's buffers all reuse storage sized for the scene. Three shipped
+// cases: fig2_a on the room (66 landmarks seen) with sigma = 1 px, 120 s (3601 frames, ending on
+// degenerate frames and `stop`); fig6_noise (the cloud, ~120 points, its rotation-only frames); and
+// depth_correction_noise (the third view: a second estimate per frame). On failure the allocation
+// sites are printed (innermost episervo-side caller, with an example stack).
+struct EstimatedCase {
+  const char* scenario;
+  std::vector<std::string> overrides;
+};
+
+void PrintTo(const EstimatedCase& c, std::ostream* os) { *os << c.scenario; }
+
+class EstimatedRun : public ::testing::TestWithParam<EstimatedCase> {};
+
+TEST_P(EstimatedRun, AllocatesNothingAfterTheFirstFrame) {
+  const std::string source = EPISERVO_SOURCE_DIR;
+  const es::Scenario sc =
+      episervo::io::loadScenario(source + "/config/scenarios/" + GetParam().scenario, GetParam().overrides);
+  ASSERT_EQ(sc.epipoles.source, es::EpipolesConfig::Source::Estimated);
+  const episervo::vision::Scene scene = episervo::io::loadScene(sc.scene);
   es::Simulation sim(sc, &scene);
   es::StepRecord r;
-  for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
-  long frames = 0, frame_allocations = 0, other_allocations = 0;
-  std::string first_other;
+  long frames = 0, steps = 0;
+  Counters counted;
   t_census = true;
-  while (true) {
-    Counters c;
-    bool more = false;
-    {
-      Counting counting;
-      more = sim.step(r);
-      c = counting.counters();
+  {
+    Counting counting;
+    while (sim.step(r)) {
+      ++steps;
+      frames += r.estimate.frame;
     }
-    if (!more) break;
-    if (r.estimate.frame) {
-      ++frames;
-      frame_allocations += c.total();
-    } else {
-      if (c.total() > 0 && first_other.empty()) first_other = firstAllocationStack();
-      other_allocations += c.total();
-    }
+    counted = counting.counters();
   }
-  ASSERT_GT(frames, 0);
-  RecordProperty("frames", static_cast<int>(frames));
-  RecordProperty("allocations_per_frame", static_cast<int>(frame_allocations / frames));
-  std::printf("estimated source: %ld frames, %.1f allocations per frame, %ld between frames\n", frames,
-              static_cast<double>(frame_allocations) / static_cast<double>(frames), other_allocations);
   t_census = false;
-  if (frame_allocations > 0) std::printf("allocation sites (innermost episervo-side caller):\n%s", censusText(frames).c_str());
-  EXPECT_EQ(other_allocations, 0) << first_other;
+  EXPECT_EQ(steps, static_cast<long>(sc.sim.duration_s / sc.sim.dt_s + 0.5) + 1);
+  EXPECT_GT(frames, 1000);
+  RecordProperty("frames", static_cast<int>(frames));
+  EXPECT_EQ(counted.total(), 0) << counted.news << " operator new, " << counted.mallocs << " malloc in " << frames
+                                << " frames; sites:\n"
+                                << censusText(frames) << firstAllocationStack();
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    ShippedScenarios, EstimatedRun,
+    ::testing::Values(EstimatedCase{"fig2_a.yaml",
+                                    {"epipoles.source=estimated",
+                                     "scene=" + std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml",
+                                     "camera.noise_px=1"}},
+                      EstimatedCase{"fig6_noise.yaml", {}}, EstimatedCase{"depth_correction_noise.yaml", {}}),
+    [](const ::testing::TestParamInfo<EstimatedCase>& info) {
+      const std::string file = info.param.scenario;
+      return file.substr(0, file.find('.'));
+    });
 
 }  // namespace
 

@@ -1,10 +1,13 @@
 // Camera model, projection of landmarks, correspondences and image corruption.
 #include <gtest/gtest.h>
+#include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPoint.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 #include <stdexcept>
+#include <vector>
 
 #include "episervo/geometry/epipoles.h"
 #include "episervo/geometry/pose.h"
@@ -42,6 +45,65 @@ TEST(CameraModel, RejectsBadIntrinsics) {
   EXPECT_THROW(ev::CameraModel(NAN, 600.0, 640, 480), std::invalid_argument);
   EXPECT_THROW(ev::CameraModel(600.0, 600.0, 0, 480), std::invalid_argument);
   EXPECT_THROW(ev::CameraModel(600.0, 600.0, 640, -2), std::invalid_argument);
+}
+
+/// ViSP's pinhole, one vpPoint per landmark (what projectLandmarks did before it computed R p + t itself).
+bool vispProject(const std::array<double, 3>& p, const vpHomogeneousMatrix& cMw, const ev::CameraModel& camera,
+                 Eigen::Vector2d& pixel, double& depth) {
+  vpPoint point;
+  point.setWorldCoordinates(p[0], p[1], p[2]);
+  vpColVector cP;
+  point.changeFrame(cMw, cP);
+  if (cP[2] == 0.0) return false;
+  point.project(cMw);
+  double u = 0.0, v = 0.0;
+  vpMeterPixelConversion::convertPoint(camera.parameters(), point.get_x(), point.get_y(), u, v);
+  pixel = {u, v};
+  depth = point.get_Z();
+  return true;
+}
+
+// The projection computes R p + t from cMw without a vpPoint: exactly ViSP's numbers (vpPoint::project,
+// vpMeterPixelConversion::convertPoint, and geometry::worldPoseInCamera for a robot pose), bit for bit,
+// for 300 random poses of a 200-landmark scene (in front, behind, out of the image), and the same
+// visibility (depth > near_m, inside the image).
+TEST(Projection, EqualsVispPinholeBitForBit) {
+  const ev::CameraModel camera(600.0, 610.0, 640, 480);
+  Random rng(77, 0);
+  ev::Scene scene = randomScene(200, rng);
+  ev::ImagePoints out_pose, out_cMw;
+  long compared = 0, visible = 0;
+  for (int k = 0; k < 300; ++k) {
+    const eg::Pose2 pose{rng.uniform(-8.0, 8.0), rng.uniform(-25.0, 5.0), rng.uniform(-M_PI, M_PI)};
+    const vpHomogeneousMatrix cMw = eg::worldPoseInCamera(pose);
+    ev::projectLandmarks(scene, pose, camera, out_pose);
+    ev::projectLandmarks(scene, cMw, camera, out_cMw);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < scene.landmarks.size(); ++i) {
+      Eigen::Vector2d pixel, mine;
+      double depth = 0.0, my_depth = 0.0;
+      const bool projected = vispProject(scene.landmarks[i].position, cMw, camera, pixel, depth);
+      const Eigen::Vector3d p(scene.landmarks[i].position.data());
+      ASSERT_EQ(ev::projectPoint(p, cMw, camera, mine, my_depth), projected);
+      if (!projected) continue;
+      ++compared;
+      ASSERT_EQ(mine.x(), pixel.x()) << k << " " << i;  // exact: the same operations in the same order
+      ASSERT_EQ(mine.y(), pixel.y()) << k << " " << i;
+      ASSERT_EQ(my_depth, depth) << k << " " << i;
+      if (!(depth > 0.05) || !camera.contains(pixel)) continue;
+      ++visible;
+      ASSERT_LT(j, out_pose.size());
+      EXPECT_EQ(out_pose.ids[j], static_cast<int>(i));
+      EXPECT_EQ(out_pose.pixels[j], pixel) << k << " " << i;
+      EXPECT_EQ(out_pose.depths[j], depth);
+      EXPECT_EQ(out_cMw.pixels[j], pixel);
+      ++j;
+    }
+    EXPECT_EQ(j, out_pose.size());
+    EXPECT_EQ(out_cMw.size(), out_pose.size());
+  }
+  EXPECT_GT(visible, 1000);
+  RecordProperty("compared", static_cast<int>(compared));
 }
 
 // (a) The projection of the other camera's centre is the epipole of eq. (5), for any pose
@@ -82,12 +144,12 @@ TEST(Projection, KeepsOnlyVisiblePointsWithIncreasingIds) {
   const ev::CameraModel camera = paperCamera();
   ev::Scene scene;
   auto add = [&](double x, double y, double z) { scene.landmarks.push_back({{x, y, z}, {1, 0, 0}}); };
-  add(0.0, 0.0, 5.0);     // 0: centre of the image
-  add(0.0, 0.0, -5.0);    // 1: behind
-  add(0.0, 0.0, 0.01);    // 2: in front but nearer than near_m = 0.05
-  add(10.0, 0.0, 5.0);    // 3: far right, outside (u = 320 + 1200)
-  add(-1.0, 0.5, 4.0);    // 4: u = 320 - 150, v = 240 + 75
-  add(0.0, -4.1, 5.0);    // 5: v = 240 - 492 < 0: outside
+  add(0.0, 0.0, 5.0);   // 0: centre of the image
+  add(0.0, 0.0, -5.0);  // 1: behind
+  add(0.0, 0.0, 0.01);  // 2: in front but nearer than near_m = 0.05
+  add(10.0, 0.0, 5.0);  // 3: far right, outside (u = 320 + 1200)
+  add(-1.0, 0.5, 4.0);  // 4: u = 320 - 150, v = 240 + 75
+  add(0.0, -4.1, 5.0);  // 5: v = 240 - 492 < 0: outside
   ev::ImagePoints out;
   ev::projectLandmarks(scene, eg::Pose2{}, camera, out);
   ASSERT_EQ(out.size(), 2u);
