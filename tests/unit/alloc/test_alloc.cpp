@@ -1,4 +1,4 @@
-// No allocation in the inner loop (DESIGN.md; README: "computeControlLaw allocates nothing").
+// No allocation in the inner loop (README "Performance" and "Using the task": "computeControlLaw allocates nothing").
 //
 // This binary replaces the global operator new / new[] / delete (every overload, aligned and
 // nothrow included) and interposes malloc, calloc, realloc and the aligned C allocators (glibc:
@@ -504,7 +504,7 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
   EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
 
   es::Scenario sc = analyticScenario(c0);
-  sc.controller.depth_correction = true;
+  sc.controller.smc.depth_correction = true;
   es::Simulation sim(sc);
   es::StepRecord r;
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));

@@ -27,9 +27,9 @@ namespace {
 
 const std::string kSource = EPISERVO_SOURCE_DIR;
 
-/// The estimator options of the sensor (sim/epipole_sensor.h), with the given decisions.
+/// The estimator options of the sensor (the scenario's epipoles.estimator), with the given decisions.
 ev::EstimatorOptions optionsOf(const es::EpipolesConfig& c, ev::Decisions decisions) {
-  ev::EstimatorOptions o = es::estimatorOptions(c);
+  ev::EstimatorOptions o = c.estimator;
   o.decisions = decisions;
   return o;
 }
@@ -60,7 +60,7 @@ struct Tally {
 
 void compareDecisions(const std::string& name, const Recorded& rec, Tally& tally) {
   const es::Scenario& sc = rec.scenario;
-  const double alpha_e = sc.controller.focal_mm / sc.camera.pixel_mm;
+  const double alpha_e = sc.believedAlphaX();
   const ev::CameraModel believed(alpha_e, alpha_e, sc.camera.image_size_px[0], sc.camera.image_size_px[1]);
   ev::EpipoleEstimator reference(optionsOf(sc.epipoles, ev::Decisions::OpenCv));
   ev::EpipoleEstimator fast(optionsOf(sc.epipoles, ev::Decisions::Fast));
@@ -95,8 +95,8 @@ void compareDecisions(const std::string& name, const Recorded& rec, Tally& tally
     // skipped because it cannot move the ratio by a factor 2 (the decision's margin): 0.5 (measured
     // on these frames: at most 20 %, outliers_demo). 1.8 = 2 / 1.1 separates the two cases (the
     // refined ratio below 1.8 x the threshold puts the DLT's below 2 x: refined).
-    const bool near = sa.parallax_ratio < 1.8 * sc.epipoles.min_parallax_ratio ||
-                      sa.homography_rms_px < 1.8 * sc.epipoles.min_parallax_px;
+    const bool near = sa.parallax_ratio < 1.8 * sc.epipoles.estimator.min_parallax_ratio ||
+                      sa.homography_rms_px < 1.8 * sc.epipoles.estimator.min_parallax_px;
     const double ratio_error = std::fabs(sb.parallax_ratio / sa.parallax_ratio - 1.0);
     EXPECT_LT(ratio_error, near ? 1e-5 : 0.5) << where << ": " << sa.parallax_ratio << " vs " << sb.parallax_ratio;
     if (near)
