@@ -7,7 +7,8 @@ Each argument names a layer and the layers it builds on directly (src/CMakeLists
 them, with episervo_layer()). A layer's files are include/episervo/<layer>/** and src/<layer>/**;
 each `#include "episervo/<other>/..."` in them must name the layer itself or one below it (the
 transitive closure of its dependencies). Also refused: a quoted include reaching into another
-folder (`"../x.h"`), a layer folder no argument declares, and third-party headers outside the
+folder (`"../x.h"`) unless it stays within the layer's own src/<layer>/ (its private headers, e.g.
+src/vision/estimators/), a layer folder no argument declares, and third-party headers outside the
 place the README gives them: yaml-cpp only in src/io, OpenCV, OSMesa and GL never in a public
 header (include/). Prints one line per violation (FILE:LINE: what) and exits 1; silent otherwise.
 """
@@ -47,6 +48,13 @@ def third_party_problem(path, root, layer, header):
     return None
 
 
+def private_header(path, root, layer, header):
+    """A quoted include that names an existing file of the layer's own src/<layer>/ tree."""
+    own = (root / "src" / layer).resolve()
+    target = (path.parent / header).resolve()
+    return target.is_file() and own in target.parents
+
+
 def check_file(path, root, layer, allowed):
     problems = []
     for number, line in enumerate(path.read_text(errors="replace").splitlines(), start=1):
@@ -66,7 +74,7 @@ def check_file(path, root, layer, allowed):
                 below = ", ".join(sorted(allowed - {layer})) or "none"
                 problems.append(f"{where}: layer `{layer}` includes `{header}` of layer `{target}` "
                                 f"(it may include its own headers and those of: {below})")
-        elif "/" in header:
+        elif "/" in header and not private_header(path, root, layer, header):
             problems.append(f"{where}: `{header}`: include another folder's header as \"episervo/<layer>/...\"")
     return problems
 
