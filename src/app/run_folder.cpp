@@ -25,11 +25,12 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// The simulation alone: no folder, no products (a sweep trial without --keep-runs).
+/// The simulation alone: no folder, no products (a sweep trial without --keep-runs). wall_time_s: the
+/// loop alone (Simulation::run), as in runToFolder().
 RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& scene) {
-  const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
   RunResult result;
+  const auto start = std::chrono::steady_clock::now();
   result.summary = simulation.run();
   result.wall_time_s = secondsSince(start);
   return result;
@@ -43,7 +44,6 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   AtomicOutputDir dir(out_dir);
   io::saveScenario(scenario, dir.file("config.resolved.yaml"));
 
-  const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
   std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4
   if (products.images && scenario.output.images != sim::OutputConfig::Images::Off)
@@ -51,6 +51,10 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   io::LogWriter log(dir.file("log.csv"));
   Progress progress(products.progress, "", static_cast<std::size_t>(simulation.stepCount()), false);
   RunResult result;
+  // wall_time_s (and summary.json's real_time_factor): the loop alone, every step with its log row (and
+  // its image, when on) to the log's close; not the start-up (loading, the Simulation's construction and
+  // its first camera frame, the renderer's set-up) nor the video's encoding or the plots.
+  const auto start = std::chrono::steady_clock::now();
   result.summary = simulation.run([&](const sim::StepRecord& r) {
     log.write(r);
     progress.update(static_cast<std::size_t>(r.step + 1), [&](std::size_t done) {
@@ -61,8 +65,8 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
     if (images) images->record(r, simulation.sensor() ? &simulation.sensor()->lastCorrespondences() : nullptr);
   });
   log.close();
-  if (images) images->finish();
   result.wall_time_s = secondsSince(start);
+  if (images) images->finish();
   progress.finish();
   io::writeTextFile(dir.file("summary.json"), io::summaryJson(result.summary, result.wall_time_s));
   if (products.plots && scenario.output.plots) {

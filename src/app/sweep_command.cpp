@@ -224,7 +224,8 @@ int runSweep(const SweepOptions& options, std::ostream& out, std::ostream& err) 
     out << plan.sweep.name << (plan.shard.count > 1 ? " shard " + shardText(plan.shard) : std::string()) << ": "
         << rows.size() << " trials, " << successes << " succeeded (" << percentText(successes, rows.size()) << "); "
         << pending.size() << " run now in " << wall << " s on " << threads << (threads == 1 ? " thread" : " threads")
-        << " -> " << plan.dir.string() << "\n";
+        << " (" << (wall > 0.0 ? static_cast<double>(pending.size()) / wall : 0.0) << " trials/s) -> "
+        << plan.dir.string() << "\n";
     return kExitOk;
   });
 }

@@ -120,4 +120,33 @@ void BM_Run_Fig2a_Estimated(benchmark::State& state) {
 }
 BENCHMARK(BM_Run_Fig2a_Estimated)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
+// The target case (README, Performance): the estimated fig2_a run with full logging (every row of
+// log.csv written to /tmp), the room scene, 30 Hz camera, fm_8point; argument: the pixel noise sigma [px].
+// The Simulation is built outside the timing (the start-up: its first camera frame), as summary.json's
+// real_time_factor excludes it.
+void BM_Run_Fig2a_Estimated_FullLog(benchmark::State& state) {
+  es::Scenario sc = fig2a();
+  sc.epipoles.source = es::EpipolesConfig::Source::Estimated;
+  sc.camera.rate_hz = 30.0;
+  sc.camera.noise.sigma_px = static_cast<double>(state.range(0));
+  sc.scene = std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml";
+  const episervo::vision::Scene scene = eio::loadScene(sc.scene);
+  const std::string path = tempPath("estimated_log.csv");
+  long steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    es::Simulation sim(sc, &scene);
+    state.ResumeTiming();
+    eio::LogWriter log(path);
+    const es::RunSummary s = sim.run([&](const es::StepRecord& r) { log.write(r); });
+    log.close();
+    benchmark::DoNotOptimize(s.final_pose.x);
+    steps = s.steps;
+  }
+  fs::remove(path);
+  setCounters(state, sc, steps);
+}
+BENCHMARK(BM_Run_Fig2a_Estimated_FullLog)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Run_Fig2a_Estimated_FullLog)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();
