@@ -9,4 +9,5 @@ apt-get install -y --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev \
   clang libclang-rt-14-dev \
-  gnuplot-nox python3
+  gnuplot-nox python3 \
+  python3-numpy python3-opencv  # tests/bench/compare_prototype.py: the numpy + cv2 baseline of issue #16
