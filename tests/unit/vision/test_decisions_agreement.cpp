@@ -48,7 +48,7 @@ Recorded record(const std::string& scenario_file, const std::vector<std::string>
   es::StepRecord r;
   for (long frame = 0; sim.step(r);) {
     if (r.estimate.frame && !(r.estimate.flags & es::kFlagFrozenImage) && frame++ % stride == 0)
-      rec.frames.push_back(sim.sensor()->lastCorrespondences());
+      rec.frames.push_back(*sim.source().lastCorrespondences());
   }
   return rec;
 }
