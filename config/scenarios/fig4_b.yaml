@@ -11,6 +11,7 @@ camera:
 epipoles:
   source: analytic
 controller:
+  fov_aware: false   # the paper's references (18), no field-of-view constraint
   focal_mm: 6.0
   d_m: 12.0
   T_s: 100.0

@@ -16,6 +16,7 @@ epipoles:
   source: estimated
   estimator: fm_8point
 controller:
+  fov_aware: false   # the paper's references (18), no field-of-view constraint
   focal_mm: 6.0
   d_m: 12.0
   T_s: 120.0

@@ -33,6 +33,18 @@ void EpipolarSmcParams::validate() const {
   require(std::isfinite(depth_boundary_layer) && depth_boundary_layer > 0.0, "depth_boundary_layer", "> 0");
   require(std::isfinite(depth_min_bearing) && depth_min_bearing > 0.0 && depth_min_bearing < M_PI / 2.0,
           "depth_min_bearing", "in (0, pi/2)");
+  require(std::isfinite(fov_half_width) && fov_half_width > 0.0, "fov_half_width", "> 0");
+  require(std::isfinite(fov_margin) && fov_margin >= 0.0 && fov_margin < fov_half_width, "fov_margin",
+          "in [0, fov_half_width)");
+  require(std::isfinite(fov_ratio) && fov_ratio > 0.0, "fov_ratio", "> 0");
+  require(std::isfinite(fov_reference_fraction) && fov_reference_fraction > 0.0 && fov_reference_fraction <= 1.0,
+          "fov_reference_fraction", "in (0, 1]");
+  require(std::isfinite(fov_axis_margin) && fov_axis_margin >= 0.0 && fov_axis_margin < fov_half_width,
+          "fov_axis_margin", "in [0, fov_half_width)");
+  require(std::isfinite(fov_reverse_bearing) && fov_reverse_bearing > 0.0 && fov_reverse_bearing < M_PI / 2.0,
+          "fov_reverse_bearing", "in (0, pi/2)");
+  require(std::isfinite(fov_switch_bearing) && fov_switch_bearing > 0.0 && fov_switch_bearing < fov_reverse_bearing,
+          "fov_switch_bearing", "in (0, fov_reverse_bearing)");
 }
 
 const char* toString(Law law) {
@@ -67,7 +79,21 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
   if (!m0.valid || !finite(m0.e))
     throw std::invalid_argument("EpipolarSmcTask::initialize: the initial epipoles must be valid and finite");
   const double a0 = std::fabs(std::atan(m0.e.ecx / params_.alpha_x));
-  traj_ = EpipoleReferenceTrajectory(m0.e.ecx, m0.e.etx, params_.T, a0, params_.Th, params_.singular_amplitude);
+  if (params_.fov_aware) {
+    FovReferenceParams f;
+    f.alpha_x = params_.alpha_x;
+    f.amplitude_max = params_.fov_reference_fraction * params_.ecxMax();
+    f.ratio = params_.fov_ratio;
+    f.min_amplitude = params_.singular_amplitude;
+    f.turn_rate = params_.N;
+    f.axis_angle_max = std::atan(params_.fov_reference_fraction * (params_.fov_half_width - params_.fov_axis_margin) /
+                                 params_.alpha_x);
+    f.reverse_bearing = params_.fov_reverse_bearing;
+    f.switch_bearing = params_.fov_switch_bearing;
+    traj_ = EpipoleReferenceTrajectory::fovAware(m0.e.ecx, m0.e.etx, params_.T, f);
+  } else {
+    traj_ = EpipoleReferenceTrajectory(m0.e.ecx, m0.e.etx, params_.T, a0, params_.Th, params_.singular_amplitude);
+  }
   initialized_ = true;
   arrived_ = false;
   stopped_ = false;
@@ -107,6 +133,31 @@ const vpColVector& EpipolarSmcTask::depthStep(bool third_view) {
   return u_;
 }
 
+void EpipolarSmcTask::guardAngle(double angle, double max_angle, robot::Twist& u) {
+  if (!(std::fabs(angle) >= max_angle)) return;
+  const double side = signum(angle);
+  if (side * u.w > 0.0) {
+    u.w = 0.0;
+    fov_guard_ = true;
+  }
+  if (side * std::sin(angles_.phi_minus_psi) * u.v < 0.0) {
+    u.v = 0.0;
+    fov_guard_ = true;
+  }
+}
+
+void EpipolarSmcTask::guardFieldOfView(const geometry::Epipoles& e, robot::Twist& u) {
+  // (8): de_cx/dt = b1 v + b2 w, b1 = -alpha sin(phi - psi) / (d cos^2(phi - psi)), b2 = alpha /
+  // cos^2(phi - psi) > 0: the angle a = atan(e_cx / alpha) moves at da/dt = w - sin(phi - psi) v / d.
+  // beta = atan(e_tx / alpha) moves at -sin(phi - psi) v / d (b3 cos^2(psi) / alpha), so the axis point
+  // a - beta / 2 moves at w - sin(phi - psi) v / (2 d). At a bound, sign(angle) d(angle)/dt <= 0 for
+  // every d > 0 iff sign(angle) w <= 0 and sign(angle) sin(phi - psi) v >= 0: remove what breaks it.
+  const double a = std::atan(e.ecx / params_.alpha_x);
+  guardAngle(a, std::atan(params_.ecxMax() / params_.alpha_x), u);
+  const double axis = a - 0.5 * std::atan(e.etx / params_.alpha_x);
+  guardAngle(axis, std::atan((params_.fov_half_width - params_.fov_axis_margin) / params_.alpha_x), u);
+}
+
 double EpipolarSmcTask::terminalBoundaryLayer() const {
   return std::max(params_.boundary_layer, params_.alpha_x * params_.N * params_.control_period);
 }
@@ -116,6 +167,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   ref_ = traj_.at(t);
   u_[0] = 0.0;
   u_[1] = 0.0;
+  fov_guard_ = false;
   if (stopped_) {
     law_ = Law::Stop;
     return u_;
@@ -149,7 +201,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     ref_ = EpipoleReference{};
     const double err = std::isfinite(m.phi) ? p.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4)) : 0.0;
     u_[1] = boundedLaw(p.M, p.N, 0.0, saturate(err, terminalBoundaryLayer())).w;
-    return u_;
+    return u_;  // no epipole: the FOV guard has nothing to act on (the camera is at the target's centre)
   }
   angles_ = geometry::anglesFromEpipoles(m.e, m.branch, p.alpha_x);
   s_[0] = m.e.ecx - ref_.ecx;
@@ -183,6 +235,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     const DecouplingGains g{p.alpha_x, p.d, p.kc, p.kt, p.kc_sm, p.kt_sm};
     u = decouplingLaw(in, g, signum(in.sc), signum(in.st));
   }
+  if (p.fov_aware) guardFieldOfView(m.e, u);
   u_[0] = std::isfinite(u.v) ? u.v : 0.0;
   u_[1] = std::isfinite(u.w) ? u.w : 0.0;
   return u_;

@@ -80,7 +80,7 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal"};
+      "initial_valid", "initial_inliers", "initial_refusal", "visible"};
   return columns;
 }
 
@@ -170,6 +170,7 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, static_cast<long>(tv.valid ? 1 : 0));
   p = put(p, end, static_cast<long>(tv.inliers));
   p = put(p, tv.refusal ? tv.refusal : "");
+  p = put(p, end, static_cast<long>(r.visible));
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }
@@ -204,6 +205,10 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["simulated_time_s"] = s.simulated_time_s;
   j["depth_correction"] = s.depth_correction;
   j["depth_step_start_s"] = s.depth_step_start_s >= 0.0 ? nlohmann::ordered_json(s.depth_step_start_s) : nlohmann::ordered_json();
+  j["min_visible"] = s.min_visible >= 0 ? nlohmann::ordered_json(s.min_visible) : nlohmann::ordered_json();
+  j["view_lost_s"] = s.min_visible >= 0 ? nlohmann::ordered_json(s.view_lost_s) : nlohmann::ordered_json();
+  j["path_length_m"] = s.path_length_m;
+  j["settle_time_s"] = s.settle_time_s >= 0.0 ? nlohmann::ordered_json(s.settle_time_s) : nlohmann::ordered_json();
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
   nlohmann::ordered_json faults;

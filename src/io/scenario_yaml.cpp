@@ -224,6 +224,13 @@ std::vector<KeyDef> keyTable() {
     key("controller.depth_M_mps", [](auto& s) -> auto& { return s.controller.depth_M_mps; }, "m/s", "step-2 translational gain M_z, > 0"),
     key("controller.depth_boundary_layer_m", [](auto& s) -> auto& { return s.controller.depth_boundary_layer_m; }, "m", "step 2's boundary layer delta_z, as a depth error (at the believed d): Phi_z = |b_z| delta_z, > 0"),
     key("controller.depth_min_bearing_rad", [](auto& s) -> auto& { return s.controller.depth_min_bearing_rad; }, "rad", "depth unobservable (step 2 not started) when |atan(e_tx(0)/alpha_x)| is below this, in (0, pi/2)"),
+    key("controller.fov_aware", [](auto& s) -> auto& { return s.controller.fov_aware; }, "-", "keep the scene in view: FOV-aware references and the FOV guard bound |e_cx| by camera.image_size_px[0] / 2 - fov_margin_px and the target's axis point by camera.image_size_px[0] / 2 - fov_axis_margin_px (README, Keeping the scene in view); false: the paper's references (18)"),
+    key("controller.fov_margin_px", [](auto& s) -> auto& { return s.controller.fov_margin_px; }, "px", "margin of the bound on |e_cx| from the image border, in [0, camera.image_size_px[0] / 2)"),
+    key("controller.fov_ratio", [](auto& s) -> auto& { return s.controller.fov_ratio; }, "1", "FOV-aware references: |e^d_cx| ~ fov_ratio |e^d_tx| below the cap, > 0"),
+    key("controller.fov_reference_fraction", [](auto& s) -> auto& { return s.controller.fov_reference_fraction; }, "1", "FOV-aware references stay within this fraction of both bounds (|e_cx| and the axis point), in (0, 1]"),
+    key("controller.fov_axis_margin_px", [](auto& s) -> auto& { return s.controller.fov_axis_margin_px; }, "px", "margin of the bound on the image of the target's axis point at the robot's distance (the scene's direction), in [0, camera.image_size_px[0] / 2)"),
+    key("controller.fov_reverse_bearing_deg", [](auto& s) -> auto& { return s.controller.fov_reverse_bearing_deg; }, "deg", "FOV-aware: a start whose bearing |atan(e_tx(0)/alpha_x)| exceeds this first drives backwards, scene centred, in (0, 90)"),
+    key("controller.fov_switch_bearing_deg", [](auto& s) -> auto& { return s.controller.fov_switch_bearing_deg; }, "deg", "FOV-aware: ... until the bearing of the reference e^d_tx reaches this, in (0, fov_reverse_bearing_deg)"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),

@@ -2,3 +2,4 @@ target_sources(episervo_core PRIVATE simulation.cpp run_summary.cpp epipole_sens
 target_sources(episervo_core PRIVATE scenario_validate.cpp)
 target_sources(episervo_core PRIVATE random.cpp)
 target_sources(episervo_core PRIVATE faults.cpp)
+target_sources(episervo_core PRIVATE visibility.cpp)

@@ -16,6 +16,15 @@ RunStatistics::RunStatistics(std::string scenario, double T, double converged_x_
 }
 
 void RunStatistics::add(const StepRecord& r) {
+  if (s_.steps > 0) s_.path_length_m += std::fabs(prev_v_) * (r.t - prev_t_);
+  prev_t_ = r.t;
+  prev_v_ = r.applied.v;
+  const bool within = std::fabs(r.pose.x) <= conv_x_ && std::fabs(r.pose.phi) <= conv_phi_;
+  if (!within) {
+    settle_ = -1.0;
+  } else if (settle_ < 0.0) {
+    settle_ = r.t;
+  }
   ++s_.steps;
   s_.final_pose = r.pose;
   s_.simulated_time_s = r.t;
@@ -31,6 +40,10 @@ void RunStatistics::add(const StepRecord& r) {
   prev_law_ = r.law;
   has_prev_ = true;
   s_.faults.add(r.faults, r.estimate.frame && (r.estimate.flags & kFlagFrozenImage));
+  if (r.visible >= 0) {
+    s_.min_visible = s_.min_visible < 0 ? r.visible : std::min(s_.min_visible, r.visible);
+    if (r.visible < min_points_) ++lost_rows_;
+  }
   if (r.third_view.step == control::Step::Depth && s_.depth_step_start_s < 0.0) s_.depth_step_start_s = r.t;
   if (r.third_view.step == control::Step::DepthUnobservable) s_.depth_correction = "unobservable";
   if (r.t <= T_ && r.measurement_valid) {
@@ -50,6 +63,8 @@ RunSummary RunStatistics::finish() const {
   if (!depth_enabled_) out.depth_correction = "off";
   else if (out.depth_step_start_s >= 0.0) out.depth_correction = "started";
   else if (std::string(out.depth_correction) != "unobservable") out.depth_correction = "not_started";
+  out.view_lost_s = static_cast<double>(lost_rows_) * dt_;
+  out.settle_time_s = settle_;
   if (n_track_ > 0) {
     out.mse_xi_c_px2 = sum_c_ / static_cast<double>(n_track_);
     out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);

@@ -157,6 +157,37 @@ void Scenario::validate() const {
     throw ConfigError("controller.depth_min_bearing_rad",
                       "expected a number in (0, pi/2), got " + show(controller.depth_min_bearing_rad));
   }
+  requireNonNegative("controller.fov_margin_px", controller.fov_margin_px);
+  if (!(controller.fov_margin_px < 0.5 * camera.image_size_px[0])) {
+    throw ConfigError("controller.fov_margin_px",
+                      "expected less than half the image width (camera.image_size_px[0] / 2 = " +
+                          show(0.5 * camera.image_size_px[0]) + " px), got " + show(controller.fov_margin_px));
+  }
+  requireNonNegative("controller.fov_axis_margin_px", controller.fov_axis_margin_px);
+  if (!(controller.fov_axis_margin_px < 0.5 * camera.image_size_px[0])) {
+    throw ConfigError("controller.fov_axis_margin_px",
+                      "expected less than half the image width (camera.image_size_px[0] / 2 = " +
+                          show(0.5 * camera.image_size_px[0]) + " px), got " + show(controller.fov_axis_margin_px));
+  }
+  requireFinite("controller.fov_reverse_bearing_deg", controller.fov_reverse_bearing_deg);
+  if (!(controller.fov_reverse_bearing_deg > 0.0 && controller.fov_reverse_bearing_deg < 90.0)) {
+    throw ConfigError("controller.fov_reverse_bearing_deg",
+                      "expected a number in (0, 90), got " + show(controller.fov_reverse_bearing_deg));
+  }
+  requireFinite("controller.fov_switch_bearing_deg", controller.fov_switch_bearing_deg);
+  if (!(controller.fov_switch_bearing_deg > 0.0 &&
+        controller.fov_switch_bearing_deg < controller.fov_reverse_bearing_deg)) {
+    throw ConfigError(
+        "controller.fov_switch_bearing_deg",
+        "expected a number in (0, controller.fov_reverse_bearing_deg = " + show(controller.fov_reverse_bearing_deg) +
+            "), got " + show(controller.fov_switch_bearing_deg));
+  }
+  requirePositive("controller.fov_ratio", controller.fov_ratio);
+  requireFinite("controller.fov_reference_fraction", controller.fov_reference_fraction);
+  if (!(controller.fov_reference_fraction > 0.0 && controller.fov_reference_fraction <= 1.0)) {
+    throw ConfigError("controller.fov_reference_fraction",
+                      "expected a number in (0, 1], got " + show(controller.fov_reference_fraction));
+  }
 
   // sim
   requirePositive("sim.duration_s", sim.duration_s);

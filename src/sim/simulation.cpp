@@ -6,6 +6,7 @@
 
 #include "episervo/geometry/third_view.h"
 #include "episervo/sim/epipole_sensor.h"
+#include "episervo/sim/visibility.h"
 
 namespace episervo {
 namespace sim {
@@ -30,6 +31,14 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   p.Mz = c.depth_M_mps;
   p.depth_boundary_layer = c.depth_boundary_layer_m;
   p.depth_min_bearing = c.depth_min_bearing_rad;
+  p.fov_aware = c.fov_aware;
+  p.fov_half_width = 0.5 * sc.camera.image_size_px[0];
+  p.fov_margin = c.fov_margin_px;
+  p.fov_ratio = c.fov_ratio;
+  p.fov_reference_fraction = c.fov_reference_fraction;
+  p.fov_axis_margin = c.fov_axis_margin_px;
+  p.fov_reverse_bearing = c.fov_reverse_bearing_deg * kDegToRad;
+  p.fov_switch_bearing = c.fov_switch_bearing_deg * kDegToRad;
   return p;
 }
 
@@ -45,6 +54,11 @@ Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : s
     if (!scene) throw ConfigError("scene", "epipoles.source: estimated needs a scene file");
     scene_ = *scene;
     sensor_ = std::make_unique<EpipoleSensor>(scenario_, scene_);
+  }
+  if (scene) {
+    const CameraConfig& c = scenario_.camera;
+    visibility_ = std::make_unique<LandmarkVisibility>(
+        *scene, vision::CameraModel(c.alphaX(), c.alphaY(), c.image_size_px[0], c.image_size_px[1]));
   }
   measure(0);
   if (!measurement_.valid)
@@ -134,6 +148,7 @@ bool Simulation::step(StepRecord& r) {
   if (k_ == 0) r.estimate.frame = framed();
   r.faults = frame_faults_;
   recordThirdView(r);
+  r.visible = visibility_ ? visibility_->count(pose_) : -1;
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
@@ -164,6 +179,7 @@ RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observe
   RunStatistics stats(scenario_.name, scenario_.controller.T_s, scenario_.sim.converged_x_m,
                       scenario_.sim.converged_phi_deg * kDegToRad, scenario_.sim.passed_target_m);
   stats.setDepthCorrection(scenario_.controller.depth_correction);
+  stats.setVisibility(scenario_.epipoles.min_points, scenario_.sim.dt_s);
   StepRecord r;
   while (step(r)) {
     stats.add(r);

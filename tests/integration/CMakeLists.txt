@@ -46,3 +46,7 @@ add_dependencies(episervo_reproduce_tests episervo)
 episervo_add_gtest(episervo_depth_tests
   SOURCES test_depth_correction.cpp
   LIBS episervo_io episervo_core)
+# Keeping the scene in view (issue 14): visibility reporting, the FOV-aware servo on the room scene.
+episervo_add_gtest(episervo_fov_loop_tests
+  SOURCES test_fov_loop.cpp
+  LIBS episervo_io episervo_core)

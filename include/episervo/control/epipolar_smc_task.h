@@ -85,6 +85,22 @@ struct EpipolarSmcParams {
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
   double depth_min_bearing = 0.05;    ///< |atan(e_tx(0)/alpha)| below this: depth unobservable [rad], in (0, pi/2)
+  /// Field of view (README, "Keeping the scene in view"). false: the paper's references (18) and laws.
+  /// true: the FOV-aware references (EpipoleReferenceTrajectory::fovAware()) and the FOV guard:
+  /// whenever |e_cx| >= ecx_max, no component of the command moves e_cx outwards.
+  bool fov_aware = false;
+  double fov_half_width = 320.0;  ///< half the image width the controller sees [px], > 0
+  /// |e_cx| <= ecxMax() = fov_half_width - fov_margin [px], in [0, fov_half_width)
+  double fov_margin = 40.0;
+  double fov_ratio = 1.0;  ///< rho of the FOV-aware references: |e^d_cx| ~ rho |e^d_tx|, > 0
+  /// The references stay within this fraction of both bounds (A_max = this x ecxMax()), in (0, 1]
+  double fov_reference_fraction = 0.9;
+  /// The target's axis point stays within fov_half_width - this of the centre [px], in [0, fov_half_width)
+  double fov_axis_margin = 0.0;
+  double fov_reverse_bearing = 40.0 * M_PI / 180.0;  ///< beta_rev: a start beyond this bearing reverses first [rad]
+  double fov_switch_bearing = 36.0 * M_PI / 180.0;   ///< beta_sw: the reverse ends at this bearing [rad], < beta_rev
+  /// The bound on |e_cx| [px]: fov_half_width - fov_margin.
+  double ecxMax() const { return fov_half_width - fov_margin; }
   /// Throws std::invalid_argument naming the first bad member.
   void validate() const;
 };
@@ -165,6 +181,8 @@ public:
   const vpColVector& getCommand() const { return u_; }
   /// Boundary-layer width used in the terminal phase [px].
   double terminalBoundaryLayer() const;
+  /// True if the FOV guard changed the last command (fov_aware only).
+  bool fovGuardActive() const { return fov_guard_; }
 
   /// The step in force at the last computeControlLaw() (Step::Epipoles before any).
   Step getStep() const { return step_; }
@@ -192,6 +210,13 @@ private:
   bool initialized_ = false;
   bool arrived_ = false;
   bool stopped_ = false;
+  bool fov_guard_ = false;
+  /// The FOV guard: with |e_cx| >= ecx_max, removes the parts of u that move e_cx outwards by (8);
+  /// the same for the target's axis point (angle a - beta/2).
+  void guardFieldOfView(const geometry::Epipoles& e, robot::Twist& u);
+  /// One image point at angle \p angle from the optical axis, bound \p max_angle [rad]; its rate is
+  /// w - k sin(phi - psi) v / d with k > 0 (k = 1 for the target centre, 1/2 for the axis point).
+  void guardAngle(double angle, double max_angle, robot::Twist& u);
   // Step 2 (depth correction).
   /// Step 2's command from this step's phi_hat_ and sz_ (set by computeControlLaw); \p third_view:
   /// the third view was valid and finite (else hold).

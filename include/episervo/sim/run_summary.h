@@ -33,6 +33,14 @@ struct RunSummary {
   /// "not_started" (the switching condition never held) or "started".
   const char* depth_correction = "off";
   double depth_step_start_s = -1.0;  ///< time step 2 started [s]; -1 if it did not
+  /// Fewest scene landmarks inside the current image over the run (StepRecord::visible); -1 without a scene.
+  int min_visible = -1;
+  /// Time with fewer than epipoles.min_points landmarks inside the image [s] (rows x dt); 0 without a scene.
+  double view_lost_s = 0.0;
+  double path_length_m = 0.0;  ///< length of the path driven, sum of |v| times the period [m]
+  /// First time from which |x| <= sim.converged_x_m and |phi| <= sim.converged_phi_deg hold to the end [s];
+  /// -1 if they do not hold at the last row.
+  double settle_time_s = -1.0;
 };
 
 /// Accumulates a RunSummary from StepRecords.
@@ -52,10 +60,20 @@ private:
   control::Law prev_law_ = control::Law::Hold;
   double first_ecx_sign_ = 0.0;
   bool depth_enabled_ = false;
+  int min_points_ = 8;
+  double dt_ = 0.0;
+  long lost_rows_ = 0;
+  double prev_t_ = 0.0, prev_v_ = 0.0;
+  double settle_ = -1.0;
 
 public:
   /// Whether the run asked for the depth correction (sets RunSummary::depth_correction).
   void setDepthCorrection(bool enabled) { depth_enabled_ = enabled; }
+  /// Visibility: a row with fewer than \p min_points visible landmarks adds \p dt [s] to view_lost_s.
+  void setVisibility(int min_points, double dt) {
+    min_points_ = min_points;
+    dt_ = dt;
+  }
 };
 
 }  // namespace sim

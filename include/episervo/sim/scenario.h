@@ -84,6 +84,17 @@ struct ControllerConfig {
   double depth_M_mps = 0.5;               ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer_m = 0.2;    ///< delta_z: boundary layer of step 2, as a depth at the believed d [m], > 0
   double depth_min_bearing_rad = 0.05;    ///< |atan(e_tx(0)/alpha_x)| below this: depth unobservable [rad], (0, pi/2)
+  /// Keep the scene in view (README, "Keeping the scene in view"): the FOV-aware references and the
+  /// FOV guard bound |e_cx| by camera.image_size_px[0] / 2 - fov_margin_px and the image of the target's
+  /// axis point at the robot's distance by camera.image_size_px[0] / 2 - fov_axis_margin_px.
+  /// false: the paper's references (18), no guard.
+  bool fov_aware = true;
+  double fov_margin_px = 40.0;            ///< margin of the bound on |e_cx| [px], in [0, image width / 2)
+  double fov_ratio = 1.0;                 ///< rho: |e^d_cx| ~ rho |e^d_tx| below the caps, > 0
+  double fov_reference_fraction = 0.9;    ///< the references stay within this fraction of both bounds, in (0, 1]
+  double fov_axis_margin_px = 0.0;        ///< margin of the bound on the target's axis point [px], as fov_margin_px
+  double fov_reverse_bearing_deg = 40.0;  ///< a start beyond this bearing drives backwards first [deg], in (0, 90)
+  double fov_switch_bearing_deg = 36.0;   ///< ... until the reference's bearing is this [deg], < the one above
 };
 
 struct SimConfig {

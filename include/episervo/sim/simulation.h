@@ -38,6 +38,7 @@ namespace episervo {
 namespace sim {
 
 class EpipoleSensor;
+class LandmarkVisibility;
 
 /// The task parameters a scenario implies (controller.* with alpha_x,e = controller.focal_mm / camera.pixel_mm).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
@@ -45,7 +46,9 @@ control::EpipolarSmcParams taskParameters(const Scenario& scenario);
 class Simulation {
 public:
   /// Validates the scenario (ConfigError) and initialises the task from the epipoles at t = 0.
-  /// \param scene required when epipoles.source is estimated (copied); ignored otherwise.
+  /// \param scene required when epipoles.source is estimated (copied). With any source, a scene
+  ///        gives each StepRecord its `visible` count (sim/visibility.h); it never changes the
+  ///        trajectory of an analytic run.
   /// \throws ConfigError (key `scene`) when the estimated source has no scene or its first
   ///         estimate, at the initial pose, is refused.
   explicit Simulation(const Scenario& scenario, const vision::Scene* scene = nullptr);
@@ -89,6 +92,7 @@ private:
   long steps_ = 0;
   vision::Scene scene_;
   std::unique_ptr<EpipoleSensor> sensor_;
+  std::unique_ptr<LandmarkVisibility> visibility_;  ///< with a scene, any source
   control::EpipoleMeasurement measurement_;
   EstimateRecord estimate_;
   long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate

@@ -52,6 +52,9 @@ struct StepRecord {
   EstimateRecord estimate;       ///< estimated source: the frame's statistics (held between frames)
   std::uint32_t faults = 0;      ///< FaultBit bits (sim/faults.h) of the frame due at this step
   ThirdViewRecord third_view;    ///< depth correction (step 2)
+  /// Scene landmarks inside the current image at the true pose (sim/visibility.h), whatever the
+  /// epipole source; -1 for a run without a scene.
+  int visible = -1;
 };
 
 }  // namespace sim

@@ -41,6 +41,13 @@ controller:
   depth_M_mps: 0.4
   depth_boundary_layer_m: 0.15
   depth_min_bearing_rad: 0.07
+  fov_aware: false
+  fov_margin_px: 60
+  fov_ratio: 0.8
+  fov_reference_fraction: 0.85
+  fov_axis_margin_px: 10
+  fov_reverse_bearing_deg: 42
+  fov_switch_bearing_deg: 35
 sim:
   dt_s: 0.02
   duration_s: 90

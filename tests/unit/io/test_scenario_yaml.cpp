@@ -75,6 +75,13 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.depth_M_mps, b.controller.depth_M_mps);
   EXPECT_EQ(a.controller.depth_boundary_layer_m, b.controller.depth_boundary_layer_m);
   EXPECT_EQ(a.controller.depth_min_bearing_rad, b.controller.depth_min_bearing_rad);
+  EXPECT_EQ(a.controller.fov_aware, b.controller.fov_aware);
+  EXPECT_EQ(a.controller.fov_margin_px, b.controller.fov_margin_px);
+  EXPECT_EQ(a.controller.fov_ratio, b.controller.fov_ratio);
+  EXPECT_EQ(a.controller.fov_reference_fraction, b.controller.fov_reference_fraction);
+  EXPECT_EQ(a.controller.fov_axis_margin_px, b.controller.fov_axis_margin_px);
+  EXPECT_EQ(a.controller.fov_reverse_bearing_deg, b.controller.fov_reverse_bearing_deg);
+  EXPECT_EQ(a.controller.fov_switch_bearing_deg, b.controller.fov_switch_bearing_deg);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.min_parallax_ratio, b.epipoles.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.min_parallax_px, b.epipoles.min_parallax_px);
@@ -347,8 +354,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 16 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 59u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 23 + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 66u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -533,6 +540,26 @@ TEST(Validate, NamesTheKey) {
   s = {};
   s.controller.singular_ecx_px = std::nan("");
   EXPECT_EQ(keyOf(s), "controller.singular_ecx_px");
+  s = {};
+  s.controller.fov_margin_px = 320;  // half of the default 640 px image: no bound left
+  EXPECT_EQ(keyOf(s), "controller.fov_margin_px");
+  s = {};
+  s.camera.image_size_px = {200, 150};
+  s.controller.fov_axis_margin_px = 100;
+  s.controller.fov_margin_px = 10;
+  EXPECT_EQ(keyOf(s), "controller.fov_axis_margin_px");
+  s = {};
+  s.controller.fov_ratio = 0;
+  EXPECT_EQ(keyOf(s), "controller.fov_ratio");
+  s = {};
+  s.controller.fov_reference_fraction = 1.5;
+  EXPECT_EQ(keyOf(s), "controller.fov_reference_fraction");
+  s = {};
+  s.controller.fov_reverse_bearing_deg = 90;
+  EXPECT_EQ(keyOf(s), "controller.fov_reverse_bearing_deg");
+  s = {};
+  s.controller.fov_switch_bearing_deg = 40;  // not below fov_reverse_bearing_deg = 40
+  EXPECT_EQ(keyOf(s), "controller.fov_switch_bearing_deg");
   s = {};
   s.sim.converged_x_m = 0;
   EXPECT_EQ(keyOf(s), "sim.converged_x_m");

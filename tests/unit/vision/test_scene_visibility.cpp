@@ -23,12 +23,6 @@ using namespace episervo::vision::testing;
 
 namespace {
 
-ev::Scene sceneFrom(const std::vector<std::array<double, 3>>& points) {
-  ev::Scene scene;
-  for (const auto& p : points) scene.landmarks.push_back({p, {1.0, 0.1, 0.1}});
-  return scene;
-}
-
 bool onQuad(const std::array<double, 3>& p, const QuadDef& q, double tol) {
   const Eigen::Vector3d c(q.corner[0], q.corner[1], q.corner[2]), u(q.u[0], q.u[1], q.u[2]), v(q.v[0], q.v[1], q.v[2]);
   const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - c;

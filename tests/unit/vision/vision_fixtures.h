@@ -2,6 +2,7 @@
 // Helpers shared by the vision tests: random non-planar scenes, random poses, projection
 // of a scene into correspondences. Nothing is read from disk.
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -21,6 +22,13 @@ constexpr int kWidth = 640;
 constexpr int kHeight = 480;
 
 inline CameraModel paperCamera() { return CameraModel(kAlpha, kAlpha, kWidth, kHeight); }
+
+/// A scene of the given landmark positions (red markers, no surfaces).
+inline Scene sceneFrom(const std::vector<std::array<double, 3>>& points) {
+  Scene scene;
+  for (const auto& p : points) scene.landmarks.push_back({p, {1.0, 0.1, 0.1}});
+  return scene;
+}
 
 /// n landmarks uniformly in x in [-5, 5], y in [-2, 0.5], z in [2, 14] (target frame) [m].
 inline Scene randomScene(std::size_t n, sim::Random& rng) {
