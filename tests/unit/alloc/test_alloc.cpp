@@ -503,3 +503,28 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
   EXPECT_EQ(sim.task().getStep(), ec::Step::Depth);
   EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
 }
+
+// Visibility (the `visible` column) on every period of an analytic run with the room scene, with the
+// FOV-aware controller (its guard and references) and the paper's: nothing is allocated per period.
+TEST(Allocations, AnalyticRunWithASceneAllocatesNothingAfterWarmUp) {
+  const episervo::vision::Scene scene = episervo::io::loadScene(std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml");
+  for (const bool fov : {true, false}) {
+    es::Scenario sc = analyticScenario({6.0, -12.0, -15.0 * kDeg});
+    sc.controller.fov_aware = fov;
+    es::Simulation sim(sc, &scene);
+    es::StepRecord r;
+    for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
+    ASSERT_GT(r.visible, 0);
+    Counters counted;
+    long steps = 0;
+    {
+      Counting counting;
+      while (sim.step(r)) ++steps;
+      counted = counting.counters();
+    }
+    EXPECT_EQ(steps, 12001 - 10);
+    EXPECT_EQ(counted.total(), 0) << (fov ? "FOV-aware: " : "paper: ") << counted.news << " operator new, "
+                                  << counted.mallocs << " malloc\n"
+                                  << firstAllocationStack();
+  }
+}
