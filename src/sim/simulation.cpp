@@ -37,8 +37,8 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   p.fov_ratio = c.fov_ratio;
   p.fov_reference_fraction = c.fov_reference_fraction;
   p.fov_axis_margin = c.fov_axis_margin_px;
-  p.fov_reverse_bearing = c.fov_reverse_bearing_deg * kDegToRad;
-  p.fov_switch_bearing = c.fov_switch_bearing_deg * kDegToRad;
+  p.fov_reverse_bearing = c.fov_reverse_bearing_deg * common::kDegToRad;
+  p.fov_switch_bearing = c.fov_switch_bearing_deg * common::kDegToRad;
   return p;
 }
 
@@ -177,7 +177,7 @@ void Simulation::recordThirdView(StepRecord& r) const {
 
 RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observer) {
   RunStatistics stats(scenario_.name, scenario_.controller.T_s, scenario_.sim.converged_x_m,
-                      scenario_.sim.converged_phi_deg * kDegToRad, scenario_.sim.passed_target_m);
+                      scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
   stats.setDepthCorrection(scenario_.controller.depth_correction);
   stats.setVisibility(scenario_.epipoles.min_points, scenario_.sim.dt_s);
   StepRecord r;

@@ -10,7 +10,7 @@
 #include "episervo/control/references.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/robot/unicycle.h"
-#include "episervo/sim/random.h"
+#include "episervo/common/random.h"
 
 namespace ctl = episervo::control;
 namespace geo = episervo::geometry;
@@ -57,7 +57,7 @@ ctl::FovReferenceParams referenceParams(const ctl::EpipolarSmcParams& p) {
 // min() the difference lies between the one-sided derivatives).
 TEST(FovReferences, StartAtTheMeasuredEpipoleAndStayWithinTheBounds) {
   const ctl::FovReferenceParams f = referenceParams(fovParams());
-  episervo::sim::Random rng(14, 1);
+  episervo::common::Random rng(14, 1);
   int reversing = 0, same_sign = 0;
   for (int i = 0; i < 2000; ++i) {
     const double ecx0 = rng.uniform(-1500.0, 1500.0), etx0 = rng.uniform(-900.0, 900.0);
@@ -128,7 +128,7 @@ TEST(FovReferences, TheSameSignStartOfTheIssueTurnsInsideTheImage) {
 // with the command never moves that image point outwards. The guard uses only the sign of
 // sin(phi - psi) and of the point's position: (8) holds for every d > 0.
 TEST(FovGuard, NoCommandMovesAPointAtItsBoundOutwards) {
-  episervo::sim::Random rng(14, 2);
+  episervo::common::Random rng(14, 2);
   int tested_ecx = 0, tested_axis = 0, guarded = 0;
   for (int i = 0; i < 200000 && (tested_ecx < 20000 || tested_axis < 20000); ++i) {
     ctl::EpipolarSmcParams p = fovParams();
@@ -177,7 +177,7 @@ TEST(FovGuard, NoCommandMovesAPointAtItsBoundOutwards) {
 // leaves the bound on the same-sign starts.
 TEST(FovLoop, RandomStartsKeepTheTargetCentreInsideTheBound) {
   const ctl::EpipolarSmcParams p = fovParams();
-  episervo::sim::Random rng(14, 3);
+  episervo::common::Random rng(14, 3);
   int paper_outside = 0, same_sign = 0;
   for (int i = 0; i < 60; ++i) {
     const geo::Pose2 start{rng.uniform(-8.0, 8.0), rng.uniform(-25.0, -6.0), rng.uniform(-30.0, 30.0) * kDeg};

@@ -3,7 +3,7 @@
 // of the target image that are also inside the current image.
 #include <gtest/gtest.h>
 
-#include "episervo/sim/random.h"
+#include "episervo/common/random.h"
 #include "episervo/sim/visibility.h"
 #include "scene_landmarks.h"
 #include "vision_fixtures.h"
@@ -24,7 +24,7 @@ std::size_t correspondences(const ev::Scene& scene, const eg::Pose2& pose, const
 // one, the paper's camera and a wider one: the counts agree exactly (a landmark within 1e-9 px of the
 // image border could in principle round differently; at random poses that has probability ~0).
 TEST(LandmarkVisibility, CountsTheCorrespondencesOfANoiseFreeCamera) {
-  episervo::sim::Random rng(14, 4);
+  episervo::common::Random rng(14, 4);
   const ev::Scene room = sceneFrom(defaultSceneLandmarks());
   const ev::Scene random = randomScene(150, rng);
   const ev::CameraModel cameras[] = {paperCamera(), ev::CameraModel(450.0, 470.0, 800, 600)};
