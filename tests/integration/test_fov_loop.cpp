@@ -40,7 +40,7 @@ LoopRun run(const std::vector<std::string>& overrides, bool with_scene, bool kee
   LoopRun out;
   out.summary = s.run([&](const sim::StepRecord& r) {
     if (keep_rows) out.rows.push_back(r);
-    if (r.pose.z < -0.5 && r.t <= sc.controller.T_s)
+    if (r.pose.z < -0.5 && r.t <= sc.controller.smc.T)
       out.max_abs_ecx_true = std::max(out.max_abs_ecx_true, std::fabs(r.analytic.ecx));
   });
   return out;
@@ -81,7 +81,7 @@ TEST(FovVisibility, AnalyticRunsReportWhatACameraWouldHaveLostWithoutChangingThe
       ASSERT_EQ(a.visible, -1);
       ASSERT_EQ(b.visible, visibility.count(b.pose));
       min_visible = std::min(min_visible, b.visible);
-      lost += b.visible < sc.epipoles.min_points;
+      lost += b.visible < sc.epipoles.estimator.min_points;
     }
     EXPECT_EQ(plain.summary.min_visible, -1);
     EXPECT_EQ(seen.summary.min_visible, min_visible);

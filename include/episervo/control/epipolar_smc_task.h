@@ -66,16 +66,11 @@
 namespace episervo {
 namespace control {
 
-/// Parameters of the task, the paper's values by default (Section VI).
-struct EpipolarSmcParams {
-  double alpha_x = 600.0;     ///< focal length the controller believes, alpha_{x,e} [px], > 0
-  double d = 12.0;            ///< distance the controller believes, d_e [m], > 0
+/// Parameters of the task, the paper's values by default (Section VI). The gains of the
+/// decoupling-based law (14), with alpha_x and d, are its DecouplingGains (control/laws.h).
+struct EpipolarSmcParams : DecouplingGains {
   double T = 100.0;           ///< time to zero the epipoles (18) [s], > 0
   double Th = 0.03;           ///< switching threshold T_h [rad], in (0, pi/2)
-  double kc = 0.4;            ///< (13) [1/s], > 0
-  double kt = 0.6;            ///< (13) [1/s], > 0
-  double kc_sm = 10.0;        ///< (12) [px/s], > 0
-  double kt_sm = 2.0;         ///< (12) [px/s], > 0
   double M = 0.5;             ///< (15) [m/s], > 0
   double N = 0.4;             ///< (15) [rad/s], > 0
   double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
@@ -89,7 +84,7 @@ struct EpipolarSmcParams {
   /// true: the FOV-aware references (EpipoleReferenceTrajectory::fovAware()) and the FOV guard:
   /// whenever |e_cx| >= ecx_max, no component of the command moves e_cx outwards.
   bool fov_aware = false;
-  double fov_half_width = 320.0;  ///< half the image width the controller sees [px], > 0
+  double fov_half_width = 320.0;  ///< half the image width the controller sees [px], > 0 (derived in a scenario)
   /// |e_cx| <= ecxMax() = fov_half_width - fov_margin [px], in [0, fov_half_width)
   double fov_margin = 40.0;
   double fov_ratio = 1.0;  ///< rho of the FOV-aware references: |e^d_cx| ~ rho |e^d_tx|, > 0
@@ -101,8 +96,12 @@ struct EpipolarSmcParams {
   double fov_switch_bearing = 36.0 * M_PI / 180.0;   ///< beta_sw: the reverse ends at this bearing [rad], < beta_rev
   /// The bound on |e_cx| [px]: fov_half_width - fov_margin.
   double ecxMax() const { return fov_half_width - fov_margin; }
-  /// Throws std::invalid_argument naming the first bad member.
+  /// Throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first bad member.
+  /// The margins are checked against fov_half_width by the task (validateFieldOfView()), since a scenario
+  /// derives the half width from its camera (it checks the margins against the image itself).
   void validate() const;
+  /// validate(), and the margins inside fov_half_width (fov_margin, fov_axis_margin < fov_half_width).
+  void validateFieldOfView() const;
 };
 
 /// The law in force at a step (the `law` column of log.csv).
