@@ -34,9 +34,12 @@ def main(argv):
         print("fov-sweep-report.py: %s" % e, file=sys.stderr)
         return 2
     rows.sort(key=lambda r: int(r["id"]))
-    eligible, ok, below, failed = 0, 0, [], []
+    eligible, ok, below, failed, not_started = 0, 0, [], [], []
     same, same_ok = 0, 0  # same-sign starts (e_cx(0) e_tx(0) > 0): the paper's law swings through the singularity
     for r in rows:
+        if r["error"]:  # could not start: too few landmarks at t = 0, outside the bound's starts
+            not_started.append("trial %s: %s" % (r["id"], r["error"]))
+            continue
         run = os.path.join(out, "runs", "trial-%06d" % int(r["id"]))
         try:
             summary = json.load(open(os.path.join(run, "summary.json")))
@@ -71,6 +74,8 @@ def main(argv):
     print("same-sign starts (e_cx(0) e_tx(0) > 0) among them: %d, %d succeed" % (same, same_ok))
     if below:
         print("below %d landmarks: trials %s" % (floor, ", ".join(below)))
+    for line in not_started:
+        print("not started (outside the bound's starts): " + line)
     for line in failed:
         print(line)
     return 0

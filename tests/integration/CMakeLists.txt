@@ -49,4 +49,4 @@ episervo_add_gtest(episervo_depth_tests
 # Keeping the scene in view (issue 14): visibility reporting, the FOV-aware servo on the room scene.
 episervo_add_gtest(episervo_fov_loop_tests
   SOURCES test_fov_loop.cpp
-  LIBS episervo_io episervo_core)
+  LIBS episervo_app episervo_io episervo_core)

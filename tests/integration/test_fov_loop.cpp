@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "episervo/app/sweep_trial.h"
 #include "episervo/io/scenario_yaml.h"
+#include "episervo/io/sweep_yaml.h"
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/simulation.h"
 #include "episervo/sim/visibility.h"
@@ -152,4 +154,49 @@ TEST(FovLoop, TheSameSignStartOfTheIssueConvergesOnEstimatedEpipoles) {
   }
   EXPECT_TRUE(inside);
   EXPECT_LE(worst, 4.0);
+}
+
+// The issue's sweep (config/sweeps/fov_room.yaml: 200 starts x in [-8, 8] m, z in [-25, -6] m,
+// phi in [-30, 30] deg, room scene, noise-free estimated epipoles, 30 Hz, dt = 10 ms, 120 s; its
+// measured result is in the README), as a subset that fits the CPU budget of a test: its first
+// kTrials trials, drawn exactly as `episervo sweep` draws them (app::drawTrial). The issue's bounds,
+// per trial, for the starts that see at least 20 landmarks at t = 0: |x| <= 2 cm, |phi| <= 0.5 deg
+// at the end, and never fewer than 12 landmarks in view. No tolerance is added to them: they are
+// the issue's. (Starts that see fewer than 20 at t = 0 are outside the bound; they only have to
+// keep the robot's command finite, which every run checks.) ~4 s of CPU per trial.
+TEST(FovSweep, RoomSceneSubsetConvergesWithTheSceneInView) {
+  constexpr int kTrials = 12;
+  const io::SweepDefinition sweep = io::loadSweep(sourcePath("config/sweeps/fov_room.yaml"));
+  struct Outcome {
+    int visible0 = -1;
+    sim::RunSummary summary;
+  };
+  auto trial = [&](int id) {
+    const episervo::app::SweepTrial t = episervo::app::drawTrial(sweep, static_cast<std::uint64_t>(id));
+    const sim::Scenario sc = io::loadScenario(sweep.base, t.overrides);
+    sim::Simulation s(sc, &room());
+    Outcome o;
+    o.summary = s.run([&](const sim::StepRecord& r) {
+      if (o.visible0 < 0) o.visible0 = r.visible;
+    });
+    return o;
+  };
+  std::vector<Outcome> out(kTrials);
+  for (int id = 0; id < kTrials; id += 2) {  // two at a time: the 2 cores of CI
+    auto a = std::async(std::launch::async, trial, id);
+    auto b = std::async(std::launch::async, trial, id + 1);
+    out[id] = a.get();
+    out[id + 1] = b.get();
+  }
+  int eligible = 0;
+  for (int id = 0; id < kTrials; ++id) {
+    const Outcome& o = out[id];
+    if (o.visible0 < 20) continue;
+    ++eligible;
+    const sim::RunSummary& s = o.summary;
+    EXPECT_LE(std::fabs(s.final_pose.x), 0.02) << "trial " << id;
+    EXPECT_LE(std::fabs(s.final_pose.phi), 0.5 * kDeg) << "trial " << id;
+    EXPECT_GE(s.min_visible, 12) << "trial " << id;
+  }
+  EXPECT_GE(eligible, kTrials / 2) << "most starts of the workspace see the room at t = 0";
 }
