@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "episervo/sim/controllers.h"
 #include "episervo/sim/scenario.h"
 
 namespace episervo {
@@ -76,6 +77,7 @@ void EpipolesConfig::validate() const {
 }
 
 void ControllerConfig::validate() const {
+  requireControllerType(type);
   common::requirePositive(focal_mm, "ControllerConfig::focal_mm");
   smc.validate();
 }

@@ -163,7 +163,8 @@ TEST(FovLoop, TheSameSignStartOfTheIssueConvergesOnEstimatedEpipoles) {
 // per trial, for the starts that see at least 20 landmarks at t = 0: |x| <= 2 cm, |phi| <= 0.5 deg
 // at the end, and never fewer than 12 landmarks in view. No tolerance is added to them: they are
 // the issue's. (Starts that see fewer than 20 at t = 0 are outside the bound; they only have to
-// keep the robot's command finite, which every run checks.) ~4 s of CPU per trial.
+// keep the robot's command finite, which every run checks.) 12 trials: 25 s of CPU measured before the
+// estimator speed-up of perf (#16), 6 s wall on 2 threads after it.
 TEST(FovSweep, RoomSceneSubsetConvergesWithTheSceneInView) {
   constexpr int kTrials = 12;
   const io::SweepDefinition sweep = io::loadSweep(sourcePath("config/sweeps/fov_room.yaml"));

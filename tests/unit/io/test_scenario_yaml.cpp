@@ -264,7 +264,7 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.robot.initial_pose.phi, 9.0 * episervo::common::kDegToRad);
   EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{800, 600}));
   EXPECT_EQ(s.epipoles.source, sim::EpipolesConfig::Source::Estimated);
-  EXPECT_EQ(s.epipoles.estimator.method, vision::EstimatorMethod::UsacMagsac);
+  EXPECT_EQ(s.epipoles.estimator.method, "usac_magsac");
   EXPECT_EQ(s.epipoles.estimator.min_points, 12);
   EXPECT_EQ(s.sim.converged_x_m, 0.02);
   EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
@@ -283,6 +283,8 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
     // Analytic epipoles refuse image noise and outliers (they act on image points): this
     // fixture sets both, so the default of epipoles.source is checked on its own below.
     if (doc.name == "epipoles.source") continue;
+    // One controller is registered (sim/controllers.cpp): the fixture can only name the default.
+    if (doc.name == "controller.type") continue;
     const sim::Scenario reset =
         io::loadScenario(dataPath("good/scenario_full.yaml"), {doc.name + "=" + doc.default_value});
     EXPECT_NE(io::resolvedScenarioYaml(reset), full) << doc.name;
@@ -355,8 +357,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 23 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 66u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 24 + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 67u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -415,7 +417,7 @@ TEST(Overrides, ApplyAfterTheFile) {
   EXPECT_EQ(s.robot.initial_pose.z, -18.0);
   EXPECT_EQ(s.robot.initial_pose.phi, 9.5 * episervo::common::kDegToRad);
   EXPECT_EQ(s.camera.noise.sigma_px, 1.5);
-  EXPECT_EQ(s.epipoles.estimator.method, vision::EstimatorMethod::Essential);
+  EXPECT_EQ(s.epipoles.estimator.method, "essential");
   EXPECT_EQ(s.sim.seed, 42u);
   EXPECT_TRUE(s.output.video);
   EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{320, 240}));
