@@ -31,6 +31,10 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["depth_correction"] = s.depth_correction;
   j["depth_step_start_s"] =
       s.depth_step_start_s >= 0.0 ? nlohmann::ordered_json(s.depth_step_start_s) : nlohmann::ordered_json();
+  j["min_visible"] = s.min_visible >= 0 ? nlohmann::ordered_json(s.min_visible) : nlohmann::ordered_json();
+  j["view_lost_s"] = s.min_visible >= 0 ? nlohmann::ordered_json(s.view_lost_s) : nlohmann::ordered_json();
+  j["path_length_m"] = s.path_length_m;
+  j["settle_time_s"] = s.settle_time_s >= 0.0 ? nlohmann::ordered_json(s.settle_time_s) : nlohmann::ordered_json();
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
   nlohmann::ordered_json faults;

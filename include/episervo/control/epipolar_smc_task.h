@@ -107,6 +107,8 @@ public:
   const vpColVector& getCommand() const { return u_; }
   /// Boundary-layer width used in the terminal phase [px].
   double terminalBoundaryLayer() const;
+  /// True if the FOV guard changed the last command (fov_aware only).
+  bool fovGuardActive() const { return fov_guard_; }
 
   /// The step in force at the last computeControlLaw() (Step::Epipoles before any).
   Step getStep() const { return step_; }
@@ -134,6 +136,13 @@ private:
   bool initialized_ = false;
   bool arrived_ = false;
   bool stopped_ = false;
+  bool fov_guard_ = false;
+  /// The FOV guard: with |e_cx| >= ecx_max, removes the parts of u that move e_cx outwards by (8);
+  /// the same for the target's axis point (angle a - beta/2).
+  void guardFieldOfView(const geometry::Epipoles& e, robot::Twist& u);
+  /// One image point at angle \p angle from the optical axis, bound \p max_angle [rad]; its rate is
+  /// w - k sin(phi - psi) v / d with k > 0 (k = 1 for the target centre, 1/2 for the axis point).
+  void guardAngle(double angle, double max_angle, robot::Twist& u);
   // Step 2 (depth correction).
   /// Step 2's command from this step's phi_hat_ and sz_ (set by computeControlLaw); \p third_view:
   /// the third view was valid and finite (else hold).

@@ -66,9 +66,16 @@ struct ControllerConfig {
   /// Focal length the controller believes [mm], > 0: alpha_x,e = focal_mm / camera.pixel_mm
   /// (Scenario::believedAlphaX()), the task's alpha_x and the estimator's K.
   double focal_mm = 6.0;
-  /// The task's parameters, `controller.*` (alpha_x and control_period are derived, not keys:
-  /// taskParameters() in sim/simulation.h).
-  control::EpipolarSmcParams smc;
+  /// The task's parameters, `controller.*` (alpha_x, control_period and fov_half_width =
+  /// camera.image_size_px[0] / 2 are derived, not keys: taskParameters() in sim/simulation.h).
+  /// A scenario keeps the scene in view by default (`controller.fov_aware: true`, README "Keeping
+  /// the scene in view"); the task's own default, and `fov_aware: false`, is the paper's law.
+  control::EpipolarSmcParams smc = sceneInView();
+  static control::EpipolarSmcParams sceneInView() {
+    control::EpipolarSmcParams p;
+    p.fov_aware = true;
+    return p;
+  }
   void validate() const;
 };
 
