@@ -20,7 +20,10 @@ constexpr double kAlpha = 600.0;
 constexpr double kDeg = M_PI / 180.0;
 
 ctl::EpipoleMeasurement measure(const geo::Pose2& p, double alpha = kAlpha) {
-  return {geo::analyticEpipoles(p, alpha), geo::analyticBranch(p), true, false, 0.0, {}};
+  ctl::EpipoleMeasurement m;
+  m.e = geo::analyticEpipoles(p, alpha);
+  m.branch = geo::analyticBranch(p);
+  return m;
 }
 
 ctl::EpipolarSmcParams fovParams() {
