@@ -40,7 +40,7 @@ episervo_layer(control DEPENDS robot vision)
 episervo_layer(sim DEPENDS control)
 episervo_layer(io DEPENDS sim PRIVATE_LIBS yaml-cpp nlohmann_json::nlohmann_json)
 episervo_layer(render DEPENDS vision PRIVATE_LIBS PkgConfig::OSMESA visp_io)
-episervo_layer(app DEPENDS io render PRIVATE_LIBS nlohmann_json::nlohmann_json visp_io)
+episervo_layer(app DEPENDS io render PRIVATE_LIBS nlohmann_json::nlohmann_json visp_io ${OpenCV_LIBS})
 
 # The layering check: part of every build of a layer.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

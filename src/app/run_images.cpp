@@ -16,8 +16,8 @@
 #include <visp3/core/vpImagePoint.h>
 #include <visp3/core/vpRect.h>
 #include <visp3/io/vpImageIo.h>
-#include <visp3/io/vpVideoWriter.h>
 
+#include "episervo/app/video_file.h"
 #include "episervo/common/units.h"
 #include "episervo/control/epipolar_smc_task.h"
 #include "episervo/geometry/pose.h"
@@ -190,36 +190,16 @@ struct RunImageWriter::Impl {
   vision::ImagePoints current_points;
   vision::Correspondences matches;
 
-  std::unique_ptr<vpVideoWriter> video;
-  bool video_failed = false;
-  long video_frames = 0;
+  std::unique_ptr<VideoFile> video;   ///< opened at the first frame (its size); closed by finish()
+  std::vector<double> frame_times_s;  ///< the simulated time of each output frame
   long frames = 0;
   bool finished = false;
 
-  void openVideo();
   void drawTexts(const sim::StepRecord& r, bool estimated);
   void drawViewLegend();  ///< the glyphs of the view, bottom left
   void drawMapLegend();   ///< the map's legend, in its least busy corner (kept while it stays free)
   void writeFrame(const sim::StepRecord& r, const vision::Correspondences* used);
 };
-
-void RunImageWriter::Impl::openVideo() {
-  const std::string file = (fs::path(run_dir) / "video.mp4").string();
-  auto writer = std::make_unique<vpVideoWriter>();
-  writer->setFramerate(schedule.videoFrameRate());
-  writer->setCodec(cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
-  writer->setFileName(file);
-  try {
-    writer->open(frame);
-    video = std::move(writer);
-  } catch (const vpException&) {  // ViSP's message ("Could not open encode the video") adds nothing
-    video_failed = true;
-    std::error_code ec;
-    fs::remove(file, ec);
-    warnings << "episervo: warning: video.mp4 not written: OpenCV's video I/O has no MPEG-4 ('mp4v') encoder here "
-                "(no FFmpeg or GStreamer back-end); the frames are kept as images/view_*.png\n";
-  }
-}
 
 void RunImageWriter::Impl::drawTexts(const sim::StepRecord& r, bool estimated) {
   const AnnotationStyleView st{composer.style()};
@@ -348,13 +328,13 @@ void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Co
   std::snprintf(name, sizeof name, "view_%05ld.png", frames);
   writePng(frame, (fs::path(images_dir) / name).string());
 
-  if (scenario.output.video && !video_failed) {
-    if (!video) openVideo();
-    if (video) {
-      video->saveFrame(frame);
-      ++video_frames;
-    }
+  if (scenario.output.video) {
+    if (!video)
+      video = std::make_unique<VideoFile>((fs::path(run_dir) / "video.mp4").string(), schedule.videoFrameRate(),
+                                          frame.getWidth(), frame.getHeight(), warnings);
+    video->write(frame);
   }
+  frame_times_s.push_back(r.t);
   ++frames;
 }
 
@@ -398,14 +378,14 @@ void RunImageWriter::finish() {
   Impl& d = *impl_;
   if (d.finished) return;
   d.finished = true;
-  if (d.video) {
-    d.video->close();
-    d.video.reset();  // vpVideoWriter::close() does not finalise the file; its destructor does
-  }
+  if (d.video) d.video->close();
 }
 
 long RunImageWriter::frames() const { return impl_->frames; }
-bool RunImageWriter::videoWritten() const { return impl_->video_frames > 0; }
+bool RunImageWriter::videoWritten() const { return impl_->video && impl_->video->frames() > 0; }
+std::string RunImageWriter::videoFourcc() const { return impl_->video ? impl_->video->fourcc() : std::string(); }
+double RunImageWriter::videoFrameRate() const { return impl_->schedule.videoFrameRate(); }
+const std::vector<double>& RunImageWriter::frameTimes() const { return impl_->frame_times_s; }
 unsigned int RunImageWriter::compositeWidth() const {
   const unsigned int h = static_cast<unsigned int>(impl_->scenario.camera.image_size_px[1]);
   const unsigned int map = impl_->composer.style().map_width_px == 0 ? h : impl_->composer.style().map_width_px;

@@ -1,5 +1,5 @@
 // A whole `episervo run` with images on: per output frame, an OSMesa render at 640 x 480, the
-// annotated composite (1120 x 480), two PNG writes and (optionally) an mp4v video frame. Reported
+// annotated composite (1120 x 480), two PNG writes and (optionally) an H.264 video frame. Reported
 // as the real-time factor (simulated time / wall time of the whole run, set-up included) and
 // the wall time per output frame; the same run with images off is the baseline.
 //   build/tests/bench/episervo_bench_run_images

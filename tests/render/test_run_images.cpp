@@ -99,10 +99,15 @@ std::size_t countColour(const vpImage<vpRGBa>& I, unsigned int width, unsigned c
   return n;
 }
 
-/// Frames of \p path as OpenCV decodes them; \p size receives the frame size.
-int videoFrames(const fs::path& path, cv::Size& size) {
+/// Frames of \p path as OpenCV decodes them; \p size receives the frame size, \p fourcc the codec.
+int videoFrames(const fs::path& path, cv::Size& size, std::string* fourcc = nullptr) {
   cv::VideoCapture cap(path.string());
   if (!cap.isOpened()) return -1;
+  if (fourcc) {
+    const int c = static_cast<int>(cap.get(cv::CAP_PROP_FOURCC));
+    *fourcc = {static_cast<char>(c & 0xff), static_cast<char>((c >> 8) & 0xff), static_cast<char>((c >> 16) & 0xff),
+               static_cast<char>((c >> 24) & 0xff)};
+  }
   int n = 0;
   cv::Mat f;
   while (cap.read(f)) {
@@ -255,9 +260,13 @@ TEST_F(RunImages, AnalyticEveryNWritesFramesAndVideo) {
   EXPECT_GT(robot, 10u);
   EXPECT_GT(path, 5u);
 
+  // H.264, which browsers play (Debian's OpenCV encodes it with FFmpeg's libx264; the run's
+  // stderr is empty, so there was no fallback warning), every frame decoded back at full size.
   cv::Size size;
-  EXPECT_EQ(videoFrames(out / "video.mp4", size), 11);
+  std::string fourcc;
+  EXPECT_EQ(videoFrames(out / "video.mp4", size, &fourcc), 11);
   EXPECT_EQ(size, cv::Size(1120, 480));
+  EXPECT_EQ(fourcc, "avc1");
 }
 
 TEST_F(RunImages, EstimatedEveryNAnnotatesTheEstimatorsCorrespondences) {
@@ -352,7 +361,7 @@ TEST_F(RunImages, UnreadableTextureExitsWithStatus2NamingTheKey) {
 }
 
 TEST_F(RunImages, WithoutAVideoEncoderWarnsOnceAndKeepsTheImages) {
-  // OpenCV's FFmpeg and GStreamer back-ends switched off: no writer can encode mp4v.
+  // OpenCV's FFmpeg and GStreamer back-ends switched off: no writer can encode avc1 or mp4v.
   const fs::path out = dir_ / "out";
   const std::string cmd = "OPENCV_VIDEOIO_PRIORITY_FFMPEG=0 OPENCV_VIDEOIO_PRIORITY_GSTREAMER=0 " +
                           std::string(EPISERVO_BINARY) + " run " + kFig2c + " --set scene=" + kScene +

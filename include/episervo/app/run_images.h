@@ -7,7 +7,8 @@
 ///   images/target.png        the target view: the camera at (0, 0, 0 deg), the teach-by-showing image
 ///   images/cam_00000.png     the current view at output frame 0, 1, 2, ...
 ///   images/view_00000.png    the composite of that frame: annotated view | top-down map
-///   video.mp4                the composites as a video (output.video: true; MPEG-4 part 2, `mp4v`)
+///   video.mp4                the composites as a video (output.video: true; H.264 `avc1`, or
+///                            MPEG-4 part 2 `mp4v` where OpenCV has no H.264 encoder: VideoFile)
 /// \endcode
 /// Which control periods give a frame (ImageSchedule):
 ///  - `every_n`: steps 0, N, 2N, ... (N = `output.images_every_n`);
@@ -29,10 +30,11 @@
 /// for the run (scene, initial pose).
 ///
 /// The video's frame rate is the output frame rate (1 / (N dt) or camera.rate_hz), clamped to
-/// [1, 30] fps (1 fps: a slide show of sparse frames; 30 fps: slower than real time). MPEG-4
-/// frames have even sizes: with an odd image size the encoder drops the last row or column
-/// (the PNGs are exact). When OpenCV's video I/O has no encoder for it, one warning line is
-/// written on the warning stream and the PNGs are kept; the run still succeeds.
+/// [1, 30] fps (1 fps: a slide show of sparse frames; 30 fps: slower than real time). Video
+/// frames have even sizes: with an odd image size the last row or column is dropped (the PNGs
+/// are exact). The codec is H.264 (`avc1`); where OpenCV has no H.264 encoder, MPEG-4 part 2
+/// (`mp4v`) with one warning; with neither, one warning and the PNGs are kept; the run still
+/// succeeds (VideoFile).
 ///
 /// Usage (what `episervo run` does):
 /// \code
@@ -46,6 +48,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
@@ -112,6 +115,13 @@ class RunImageWriter {
   long frames() const;
   /// True once a video frame was written (false: output.video off, no frame yet, or no codec).
   bool videoWritten() const;
+  /// The video's codec: "avc1" (H.264), "mp4v" (MPEG-4 part 2, the fallback) or "" (no video).
+  std::string videoFourcc() const;
+  /// Frame rate of video.mp4 [fps] (ImageSchedule::videoFrameRate()).
+  double videoFrameRate() const;
+  /// Simulated time of each output frame written so far [s]: frame k is images/view_%05d.png
+  /// and the video's frame k.
+  const std::vector<double>& frameTimes() const;
   /// Width and height of the composites [px]: view width + map width (= view height) by view height.
   unsigned int compositeWidth() const;
   unsigned int compositeHeight() const;
