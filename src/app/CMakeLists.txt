@@ -9,7 +9,14 @@ target_sources(episervo_app PRIVATE
   reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp
   keys_command.cpp
   plots.cpp gnuplot.cpp
-  run_images.cpp video_file.cpp)
+  run_images.cpp video_file.cpp run_page.cpp)
 target_compile_definitions(episervo_app PRIVATE
   EPISERVO_PLOT_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/src/scripts"
   EPISERVO_REPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The run page's HTML/JS/CSS (src/app/run_page.html) becomes a string of the binary: a header
+# generated at configure time, regenerated when the page changes.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/run_page.html EPISERVO_RUN_PAGE_HTML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS run_page.html)
+configure_file(run_page_template.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run_page_template.h @ONLY)
+target_include_directories(episervo_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

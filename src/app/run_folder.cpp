@@ -9,6 +9,7 @@
 #include "episervo/app/plots.h"
 #include "episervo/app/progress.h"
 #include "episervo/app/run_images.h"
+#include "episervo/app/run_page.h"
 #include "episervo/io/files.h"
 #include "episervo/io/log_csv.h"
 #include "episervo/io/scenario_yaml.h"
@@ -45,9 +46,12 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
 
   const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
-  std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4
-  if (products.images && scenario.output.images != sim::OutputConfig::Images::Off)
+  std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4, index.html
+  std::unique_ptr<RunPage> page;
+  if (products.images && scenario.output.images != sim::OutputConfig::Images::Off) {
     images = std::make_unique<RunImageWriter>(scenario, scene, dir.tempPath(), scenario.scene, warnings);
+    page = std::make_unique<RunPage>(scenario, simulation.stepCount());
+  }
   io::LogWriter log(dir.file("log.csv"));
   Progress progress(products.progress, "", static_cast<std::size_t>(simulation.stepCount()), false);
   RunResult result;
@@ -59,6 +63,7 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
       return std::string(text);
     });
     if (images) images->record(r, simulation.sensor() ? &simulation.sensor()->lastCorrespondences() : nullptr);
+    if (page) page->record(r);
   });
   log.close();
   if (images) images->finish();
@@ -73,6 +78,7 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
       warnings << "episervo: warning: no plots: " << e.what() << "\n";
     }
   }
+  if (page) page->write(dir.tempPath(), result.summary, result.wall_time_s, *images);  // after plots/: it links them
   dir.commit();
   result.folder = dir.finalPath();
   return result;

@@ -9,6 +9,7 @@
 ///   images/view_00000.png    the composite of that frame: annotated view | top-down map
 ///   video.mp4                the composites as a video (output.video: true; H.264 `avc1`, or
 ///                            MPEG-4 part 2 `mp4v` where OpenCV has no H.264 encoder: VideoFile)
+///   index.html               the run page (run_page.h; written by runToFolder())
 /// \endcode
 /// Which control periods give a frame (ImageSchedule):
 ///  - `every_n`: steps 0, N, 2N, ... (N = `output.images_every_n`);
