@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package episervo needs to build, test and plot. Run as root.
+# Installs every Debian 12 package episervo needs to build, test and plot (chromium: the run
+# page is tested in headless Chromium). Run as root.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update
@@ -9,4 +10,5 @@ apt-get install -y --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev \
   clang libclang-rt-14-dev \
-  gnuplot-nox python3
+  gnuplot-nox python3 \
+  chromium fonts-dejavu-core

@@ -25,3 +25,9 @@ episervo_add_gtest(episervo_run_images_tests
   SOURCES test_run_images.cpp
   LIBS episervo_app visp_io opencv_core opencv_videoio)
 add_dependencies(episervo_run_images_tests episervo)
+
+# The run page (index.html): its content, and the page in headless Chromium when installed.
+episervo_add_gtest(episervo_run_page_tests
+  SOURCES test_run_page.cpp
+  LIBS episervo_app nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+add_dependencies(episervo_run_page_tests episervo)
