@@ -24,10 +24,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// x with \p precision decimals, never "-0.0".
 std::string fixed(double x, int precision) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", precision, x);
-  return buf;
+  const std::string s = buf;
+  return s.find_first_not_of("-0.") == std::string::npos && s[0] == '-' ? s.substr(1) : s;
 }
 
 std::string readFile(const fs::path& path) {
