@@ -6,7 +6,7 @@ target_sources(episervo_app PRIVATE
   run_command.cpp
   sweep_command.cpp sweep_trial.cpp sweep_results.cpp
   merge_command.cpp
-  reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp
+  reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp reproduce_index.cpp
   keys_command.cpp
   plots.cpp gnuplot.cpp
   run_images.cpp video_file.cpp run_page.cpp)

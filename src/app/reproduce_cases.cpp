@@ -51,7 +51,15 @@ std::vector<std::string> caseOverrides(const ReproduceCase& c, bool quick, const
     ov.push_back("sim.dt_s=0.02");
     if (c.estimated) ov.push_back("camera.rate_hz=10");
   }
-  if (c.group != "depth") ov.push_back("output.plots=true");
+  if (c.group != "depth") {
+    ov.push_back("output.plots=true");
+    // The run page (index.html) of every case of a figure: one frame per simulated second (dt = 10 ms);
+    // not in quick mode (about 1.5 s of rendering per case).
+    if (!quick) {
+      ov.push_back("output.images=every_n");
+      ov.push_back("output.images_every_n=100");
+    }
+  }
   return ov;
 }
 

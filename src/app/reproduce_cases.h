@@ -62,5 +62,10 @@ struct Reproduction {
 /// report.md. \p shown receives the number of the paper's claims these runs show (of 4).
 std::string reproduceReport(const Reproduction& r, int& shown);
 
+/// index.html of the reproduction in \p dir: a link to report.md, the comparison figures, and
+/// a table of every case (outcome, final x and phi) with links to its run page (index.html, when
+/// the case wrote images), path plot, summary and log (those that exist in \p dir/runs/<case>).
+std::string reproduceIndexHtml(const Reproduction& r, const std::string& dir);
+
 }  // namespace app
 }  // namespace episervo

@@ -1,6 +1,6 @@
 /// \file reproduce_command.cpp
 /// \brief `episervo reproduce`: every case through `episervo run`, in parallel; the comparison
-///        figures; report.md (reproduce_report.cpp).
+///        figures; report.md (reproduce_report.cpp); index.html (reproduce_index.cpp).
 
 #include "episervo/app/reproduce_command.h"
 
@@ -148,6 +148,7 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
   const fs::path report_path = paths.dir / "report.md";
   try {
     io::writeTextFileAtomically(report_path.string(), report);
+    io::writeTextFileAtomically((paths.dir / "index.html").string(), reproduceIndexHtml(r, paths.dir.string()));
   } catch (const std::exception& e) {
     err << "episervo: reproduce: " << e.what() << "\n";
     return kExitFailure;

@@ -20,7 +20,9 @@ std::string poseText(const geometry::Pose2& pose) {
 std::string fixed(double value, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
+  const std::string s = buf;
+  // No "-0.0": a negative value that rounds to zero is written as zero.
+  return s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos ? s.substr(1) : s;
 }
 
 std::string signedFixed(double value, int decimals) {

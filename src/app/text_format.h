@@ -13,7 +13,8 @@ namespace app {
 /// trailing zeros or a negative zero, e.g. `(-3, -8, -30°)`.
 std::string poseText(const geometry::Pose2& pose);
 
-/// \p value with \p decimals decimals (`%.*f`), or with a sign always (`%+.*f`).
+/// \p value with \p decimals decimals (`%.*f`; a negative value that rounds to zero as zero), or with
+/// a sign always (`%+.*f`).
 std::string fixed(double value, int decimals);
 std::string signedFixed(double value, int decimals);
 

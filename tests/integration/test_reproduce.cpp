@@ -101,6 +101,19 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
     EXPECT_LE(z_with, 0.1 * std::fabs(without.at("final").at("z_m").get<double>()));
     EXPECT_NE(report.find("| `depth_correction` |"), std::string::npos);
   }
+  // index.html: the report, the figures and every case, with links that resolve.
+  {
+    const std::string index = readFile(out / "index.html");
+    EXPECT_NE(index.find("href=\"report.md\""), std::string::npos);
+    EXPECT_NE(index.find("src=\"figures/fig2_paths.png\""), std::string::npos);
+    for (const auto& group : {analytic, estimated})
+      for (const auto& c : group) {
+        EXPECT_NE(index.find("href=\"runs/" + c + "/summary.json\""), std::string::npos) << c;
+        EXPECT_NE(index.find("href=\"runs/" + c + "/plots/path.png\""), std::string::npos) << c;
+        EXPECT_NE(index.find("href=\"runs/" + c + "_depth/summary.json\""), std::string::npos) << c;
+      }
+    EXPECT_EQ(index.find("did not run"), std::string::npos);
+  }
   // Quick mode: the runs used dt = 20 ms.
   const auto j = nlohmann::json::parse(readFile(out / "runs" / "fig2_a" / "summary.json"));
   EXPECT_EQ(j.at("steps").get<long>(), 6001);
