@@ -68,6 +68,10 @@ bool ImageSchedule::due(long step, double t) {
 
 double ImageSchedule::videoFrameRate() const { return std::clamp(rate_hz_, 1.0, 30.0); }
 
+const char* imageExtension(sim::OutputConfig::ImageFormat format) {
+  return format == sim::OutputConfig::ImageFormat::Jpg ? "jpg" : "png";
+}
+
 // ---------------------------------------------------------------------------------------------
 // RunImageWriter
 
@@ -131,7 +135,8 @@ long busyPixels(const vpImage<vpRGBa>& I, int u0, int v0, int w, int h) {
   return n;
 }
 
-void writePng(const vpImage<vpRGBa>& image, const std::string& path) {
+/// PNG or JPEG (quality 90), by the extension of \p path.
+void writeImage(const vpImage<vpRGBa>& image, const std::string& path) {
   try {
     vpImageIo::write(image, path);
   } catch (const vpException& e) {
@@ -165,6 +170,7 @@ struct RunImageWriter::Impl {
         schedule(s),
         run_dir(dir),
         images_dir((fs::path(dir) / "images").string()),
+        ext(imageExtension(s.output.image_format)),
         warnings(w) {}
 
   sim::Scenario scenario;
@@ -173,6 +179,7 @@ struct RunImageWriter::Impl {
   ImageSchedule schedule;
   std::string run_dir;
   std::string images_dir;
+  const char* ext;  ///< "png" or "jpg" (output.image_format)
   std::ostream& warnings;
 
   std::unique_ptr<render::OsmesaRenderer> renderer;
@@ -323,10 +330,10 @@ void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Co
   drawTexts(r, used != nullptr);
 
   char name[32];
-  std::snprintf(name, sizeof name, "cam_%05ld.png", frames);
-  writePng(view, (fs::path(images_dir) / name).string());
-  std::snprintf(name, sizeof name, "view_%05ld.png", frames);
-  writePng(frame, (fs::path(images_dir) / name).string());
+  std::snprintf(name, sizeof name, "cam_%05ld.%s", frames, ext);
+  writeImage(view, (fs::path(images_dir) / name).string());
+  std::snprintf(name, sizeof name, "view_%05ld.%s", frames, ext);
+  writeImage(frame, (fs::path(images_dir) / name).string());
 
   if (scenario.output.video) {
     if (!video)
@@ -359,7 +366,8 @@ RunImageWriter::RunImageWriter(const sim::Scenario& scenario, const vision::Scen
   std::error_code ec;
   fs::create_directories(d.images_dir, ec);
   if (ec) throw std::runtime_error("cannot create " + d.images_dir + ": " + ec.message());
-  writePng(d.renderer->render(geometry::Pose2{0.0, 0.0, 0.0}), (fs::path(d.images_dir) / "target.png").string());
+  writeImage(d.renderer->render(geometry::Pose2{0.0, 0.0, 0.0}),
+             (fs::path(d.images_dir) / ("target." + std::string(d.ext))).string());
 }
 
 RunImageWriter::~RunImageWriter() = default;

@@ -16,6 +16,7 @@
 #include "episervo/io/files.h"
 #include "episervo/io/summary_json.h"
 #include "run_page_template.h"
+#include "text_format.h"
 
 namespace episervo {
 namespace app {
@@ -23,14 +24,6 @@ namespace app {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// x with \p precision decimals, never "-0.0".
-std::string fixed(double x, int precision) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", precision, x);
-  const std::string s = buf;
-  return s.find_first_not_of("-0.") == std::string::npos && s[0] == '-' ? s.substr(1) : s;
-}
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -153,7 +146,8 @@ void RunPage::write(const std::string& run_dir, const sim::RunSummary& summary, 
   data["converged"] = summary.converged;
   data["outcome"] = outcomeInWords(d.scenario, summary);
   data["series"] = std::move(series);
-  data["frames"] = {{"t", images.frameTimes()}, {"pattern", "images/view_%05d.png"}};
+  data["frames"] = {{"t", images.frameTimes()},
+                    {"pattern", std::string("images/view_%05d.") + imageExtension(d.scenario.output.image_format)}};
   if (images.videoWritten()) {
     const double fps = images.videoFrameRate();
     const long frames = static_cast<long>(images.frameTimes().size());
@@ -175,7 +169,9 @@ void RunPage::write(const std::string& run_dir, const sim::RunSummary& summary, 
       {"summary.json", "the run's statistics"},
       {"config.resolved.yaml", "every key with the value used; `episervo run` it to reproduce the run"},
       {"images/target.png", "the target view"},
-      {"images/view_00000.png", "the first composite (images/view_*.png, images/cam_*.png: every output frame)"},
+      {"images/target.jpg", "the target view"},
+      {"images/view_00000.png", "the first composite (images/view_*, images/cam_*: every output frame)"},
+      {"images/view_00000.jpg", "the first composite (images/view_*, images/cam_*: every output frame)"},
       {"plots/path.png", "the path (gnuplot)"},
       {"plots/epipoles.png", "the epipoles (gnuplot)"},
       {"plots/states.png", "x, z and phi (gnuplot)"},

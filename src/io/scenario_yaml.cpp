@@ -49,6 +49,11 @@ std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::Ou
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
 }
 
+std::vector<std::pair<std::string, sim::OutputConfig::ImageFormat>> enumNames(sim::OutputConfig::ImageFormat) {
+  using F = sim::OutputConfig::ImageFormat;
+  return {{"png", F::Png}, {"jpg", F::Jpg}};
+}
+
 template <class T, class Enable = void>
 struct Codec;
 
@@ -182,6 +187,7 @@ KeyDef key(std::string name, Access access, std::string unit, std::string descri
 using Source = sim::EpipolesConfig::Source;
 using Estimator = vision::EstimatorMethod;
 using Images = sim::OutputConfig::Images;
+using ImageFormat = sim::OutputConfig::ImageFormat;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
 std::vector<KeyDef> keyTable() {
@@ -239,6 +245,7 @@ std::vector<KeyDef> keyTable() {
 
     key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
+    key("output.image_format", [](auto& s) -> auto& { return s.output.image_format; }, "-", "file format of images/*: " + choices<ImageFormat>() + " (png: lossless; jpg: JPEG quality 90, about 1.6x smaller)"),
     key("output.video", [](auto& s) -> auto& { return s.output.video; }, "-", "with images on: also write video.mp4"),
     key("output.plots", [](auto& s) -> auto& { return s.output.plots; }, "-", "write per-run plots (gnuplot)"),
 

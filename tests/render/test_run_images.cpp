@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -299,12 +300,41 @@ TEST_F(RunImages, CameraRateGivesOneFramePerCameraFrame) {
   EXPECT_FALSE(fs::exists(out / "video.mp4"));
 }
 
+TEST_F(RunImages, JpgFormatWritesJpegFramesAndThePageShowsThem) {
+  // output.image_format=jpg: every file of images/ is a JPEG (magic FF D8 FF) of the right size,
+  // none is a PNG, and the run page's frame pattern names them.
+  const fs::path out = dir_ / "out";
+  const RunResult r = run(kFig2c,
+                          {"scene=" + kScene, "sim.duration_s=1", "output.images=every_n", "output.images_every_n=50",
+                           "output.image_format=jpg", "output.video=false"},
+                          out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(filesWith(out / "images", "target.png").empty());
+  ASSERT_EQ(filesWith(out / "images", "cam_").size(), 3u);  // steps 0, 50, 100
+  for (const std::string& f :
+       {std::string("target.jpg"), std::string("cam_00002.jpg"), std::string("view_00002.jpg")}) {
+    std::ifstream in(out / "images" / f, std::ios::binary);
+    unsigned char magic[3] = {0, 0, 0};
+    in.read(reinterpret_cast<char*>(magic), 3);
+    EXPECT_TRUE(magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) << f;
+  }
+  for (const auto& name : filesWith(out / "images", "")) EXPECT_EQ(fs::path(name).extension(), ".jpg") << name;
+  const vpImage<vpRGBa> view = readPng(out / "images" / "view_00002.jpg");  // (any format ViSP reads)
+  EXPECT_EQ(view.getWidth(), 1120u);
+  EXPECT_EQ(view.getHeight(), 480u);
+  EXPECT_GT(colours(view), 20u);
+  std::ifstream page(out / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("images/view_%05d.jpg"), std::string::npos);
+}
+
 TEST_F(RunImages, ImagesOffWritesNoImages) {
   const fs::path out = dir_ / "out";
   const RunResult r = run(kFig2c, {"scene=" + kScene, "sim.duration_s=1"}, out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(fs::exists(out / "images"));
   EXPECT_FALSE(fs::exists(out / "video.mp4"));
+  EXPECT_FALSE(fs::exists(out / "index.html"));  // the run page is for runs with images
 }
 
 TEST_F(RunImages, NoSceneRendersTheGroundOnly) {

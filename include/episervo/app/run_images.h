@@ -59,6 +59,9 @@
 namespace episervo {
 namespace app {
 
+/// "png" or "jpg": the extension of the files of images/ (`output.image_format`).
+const char* imageExtension(sim::OutputConfig::ImageFormat format);
+
 /// Which control periods produce an output frame, from `output.images`.
 class ImageSchedule {
  public:

@@ -83,6 +83,8 @@ struct OutputConfig {
   enum class Images { Off, EveryN, CameraRate };
   Images images = Images::Off;  ///< `off`, `every_n`, `camera_rate`
   int images_every_n = 10;      ///< with `every_n`: one frame every N control periods, >= 1
+  enum class ImageFormat { Png, Jpg };
+  ImageFormat image_format = ImageFormat::Png;  ///< `png` (lossless) or `jpg` (JPEG, quality 90): images/*
   bool video = true;            ///< with images on: also write video.mp4
   bool plots = false;           ///< write per-run plots (gnuplot)
   void validate() const;

@@ -51,6 +51,7 @@ sim:
 output:
   images: every_n
   images_every_n: 5
+  image_format: jpg
   video: false
   plots: true
 faults:

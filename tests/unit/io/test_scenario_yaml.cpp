@@ -90,6 +90,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.sim.seed, b.sim.seed);
   EXPECT_EQ(a.output.images, b.output.images);
   EXPECT_EQ(a.output.images_every_n, b.output.images_every_n);
+  EXPECT_EQ(a.output.image_format, b.output.image_format);
   EXPECT_EQ(a.output.video, b.output.video);
   EXPECT_EQ(a.output.plots, b.output.plots);
   EXPECT_EQ(a.faults.drop_probability, b.faults.drop_probability);
@@ -263,6 +264,7 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
   EXPECT_EQ(s.output.images, sim::OutputConfig::Images::EveryN);
   EXPECT_EQ(s.output.images_every_n, 5);
+  EXPECT_EQ(s.output.image_format, sim::OutputConfig::ImageFormat::Jpg);
   EXPECT_FALSE(s.output.video);
   EXPECT_TRUE(s.output.plots);
   EXPECT_EQ(s.faults.drop_probability, 0.05);
