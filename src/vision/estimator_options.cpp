@@ -1,35 +1,35 @@
 /// \file estimator_options.cpp
-/// \brief The estimator's options: the names of the methods and validate() (no OpenCV here).
+/// \brief The estimator's options: the names of the methods (the registry's) and of the decisions,
+/// and validate() (no OpenCV here).
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "episervo/common/config_error.h"
 #include "episervo/vision/epipole_estimator.h"
+#include "estimators/model_estimator.h"
 
 namespace episervo {
 namespace vision {
 
-const char* toString(EstimatorMethod method) {
-  switch (method) {
-    case EstimatorMethod::Fm8Point:
-      return "fm_8point";
-    case EstimatorMethod::FmRansac:
-      return "fm_ransac";
-    case EstimatorMethod::UsacMagsac:
-      return "usac_magsac";
-    case EstimatorMethod::UsacAccurate:
-      return "usac_accurate";
-    case EstimatorMethod::Essential:
-      return "essential";
-  }
-  return "unknown";
+const char* toString(Decisions decisions) { return decisions == Decisions::OpenCv ? "opencv" : "fast"; }
+
+std::vector<std::string> estimatorNames() {
+  std::vector<std::string> names;
+  for (const auto& r : estimators::registry()) names.emplace_back(r.name);
+  return names;
 }
 
 void EstimatorOptions::validate() const {
   using namespace common;
-  bool known = false;
-  for (const EstimatorMethod m : kEstimatorMethods) known = known || m == method;
-  if (!known) throw ConfigError(&method, "EstimatorOptions::method", "expected one of the EstimatorMethod values");
+  if (!estimators::findRegistration(method)) {
+    std::string known;
+    for (const std::string& name : estimatorNames()) known += (known.empty() ? "" : ", ") + name;
+    throw ConfigError(&method, "EstimatorOptions::method", "expected one of " + known + ", got '" + method + "'");
+  }
+  if (decisions != Decisions::Fast && decisions != Decisions::OpenCv)
+    throw ConfigError(&decisions, "EstimatorOptions::decisions", "expected Decisions::Fast or Decisions::OpenCv");
   requirePositive(ransac_threshold_px, "EstimatorOptions::ransac_threshold_px");
   requireOpen(confidence, 0.0, 1.0, "(0, 1)", "EstimatorOptions::confidence");
   requireAtLeast(max_iterations, 1, "EstimatorOptions::max_iterations");
