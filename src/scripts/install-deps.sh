@@ -11,4 +11,5 @@ apt-get install -y --no-install-recommends \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev \
   clang libclang-rt-14-dev \
   gnuplot-nox python3 \
-  chromium fonts-dejavu-core
+  python3-numpy python3-opencv \
+  chromium fonts-dejavu-core  # tests/bench/compare_prototype.py: numpy + cv2 (issue #16); the run page's browser test
