@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package episervo needs to build, test and plot. Run as root.
+# Installs every Debian 12 package episervo needs to build, test and plot (chromium: the run
+# page is tested in headless Chromium). Run as root.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update
@@ -10,4 +11,5 @@ apt-get install -y --no-install-recommends \
   libosmesa6-dev libcli11-dev nlohmann-json3-dev \
   clang libclang-rt-14-dev \
   gnuplot-nox python3 \
-  python3-numpy python3-opencv  # tests/bench/compare_prototype.py: the numpy + cv2 baseline of issue #16
+  python3-numpy python3-opencv \
+  chromium fonts-dejavu-core  # tests/bench/compare_prototype.py: numpy + cv2 (issue #16); the run page's browser test
