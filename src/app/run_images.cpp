@@ -16,8 +16,8 @@
 #include <visp3/core/vpImagePoint.h>
 #include <visp3/core/vpRect.h>
 #include <visp3/io/vpImageIo.h>
-#include <visp3/io/vpVideoWriter.h>
 
+#include "episervo/app/video_file.h"
 #include "episervo/common/units.h"
 #include "episervo/control/epipolar_smc_task.h"
 #include "episervo/geometry/pose.h"
@@ -67,6 +67,10 @@ bool ImageSchedule::due(long step, double t) {
 }
 
 double ImageSchedule::videoFrameRate() const { return std::clamp(rate_hz_, 1.0, 30.0); }
+
+const char* imageExtension(sim::OutputConfig::ImageFormat format) {
+  return format == sim::OutputConfig::ImageFormat::Jpg ? "jpg" : "png";
+}
 
 // ---------------------------------------------------------------------------------------------
 // RunImageWriter
@@ -131,7 +135,8 @@ long busyPixels(const vpImage<vpRGBa>& I, int u0, int v0, int w, int h) {
   return n;
 }
 
-void writePng(const vpImage<vpRGBa>& image, const std::string& path) {
+/// PNG or JPEG (quality 90), by the extension of \p path.
+void writeImage(const vpImage<vpRGBa>& image, const std::string& path) {
   try {
     vpImageIo::write(image, path);
   } catch (const vpException& e) {
@@ -165,6 +170,7 @@ struct RunImageWriter::Impl {
         schedule(s),
         run_dir(dir),
         images_dir((fs::path(dir) / "images").string()),
+        ext(imageExtension(s.output.image_format)),
         warnings(w) {}
 
   sim::Scenario scenario;
@@ -173,6 +179,7 @@ struct RunImageWriter::Impl {
   ImageSchedule schedule;
   std::string run_dir;
   std::string images_dir;
+  const char* ext;  ///< "png" or "jpg" (output.image_format)
   std::ostream& warnings;
 
   std::unique_ptr<render::OsmesaRenderer> renderer;
@@ -190,36 +197,16 @@ struct RunImageWriter::Impl {
   vision::ImagePoints current_points;
   vision::Correspondences matches;
 
-  std::unique_ptr<vpVideoWriter> video;
-  bool video_failed = false;
-  long video_frames = 0;
+  std::unique_ptr<VideoFile> video;   ///< opened at the first frame (its size); closed by finish()
+  std::vector<double> frame_times_s;  ///< the simulated time of each output frame
   long frames = 0;
   bool finished = false;
 
-  void openVideo();
   void drawTexts(const sim::StepRecord& r, bool estimated);
   void drawViewLegend();  ///< the glyphs of the view, bottom left
   void drawMapLegend();   ///< the map's legend, in its least busy corner (kept while it stays free)
   void writeFrame(const sim::StepRecord& r, const vision::Correspondences* used);
 };
-
-void RunImageWriter::Impl::openVideo() {
-  const std::string file = (fs::path(run_dir) / "video.mp4").string();
-  auto writer = std::make_unique<vpVideoWriter>();
-  writer->setFramerate(schedule.videoFrameRate());
-  writer->setCodec(cv::VideoWriter::fourcc('m', 'p', '4', 'v'));
-  writer->setFileName(file);
-  try {
-    writer->open(frame);
-    video = std::move(writer);
-  } catch (const vpException&) {  // ViSP's message ("Could not open encode the video") adds nothing
-    video_failed = true;
-    std::error_code ec;
-    fs::remove(file, ec);
-    warnings << "episervo: warning: video.mp4 not written: OpenCV's video I/O has no MPEG-4 ('mp4v') encoder here "
-                "(no FFmpeg or GStreamer back-end); the frames are kept as images/view_*.png\n";
-  }
-}
 
 void RunImageWriter::Impl::drawTexts(const sim::StepRecord& r, bool estimated) {
   const AnnotationStyleView st{composer.style()};
@@ -343,18 +330,18 @@ void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Co
   drawTexts(r, used != nullptr);
 
   char name[32];
-  std::snprintf(name, sizeof name, "cam_%05ld.png", frames);
-  writePng(view, (fs::path(images_dir) / name).string());
-  std::snprintf(name, sizeof name, "view_%05ld.png", frames);
-  writePng(frame, (fs::path(images_dir) / name).string());
+  std::snprintf(name, sizeof name, "cam_%05ld.%s", frames, ext);
+  writeImage(view, (fs::path(images_dir) / name).string());
+  std::snprintf(name, sizeof name, "view_%05ld.%s", frames, ext);
+  writeImage(frame, (fs::path(images_dir) / name).string());
 
-  if (scenario.output.video && !video_failed) {
-    if (!video) openVideo();
-    if (video) {
-      video->saveFrame(frame);
-      ++video_frames;
-    }
+  if (scenario.output.video) {
+    if (!video)
+      video = std::make_unique<VideoFile>((fs::path(run_dir) / "video.mp4").string(), schedule.videoFrameRate(),
+                                          frame.getWidth(), frame.getHeight(), warnings);
+    video->write(frame);
   }
+  frame_times_s.push_back(r.t);
   ++frames;
 }
 
@@ -379,7 +366,8 @@ RunImageWriter::RunImageWriter(const sim::Scenario& scenario, const vision::Scen
   std::error_code ec;
   fs::create_directories(d.images_dir, ec);
   if (ec) throw std::runtime_error("cannot create " + d.images_dir + ": " + ec.message());
-  writePng(d.renderer->render(geometry::Pose2{0.0, 0.0, 0.0}), (fs::path(d.images_dir) / "target.png").string());
+  writeImage(d.renderer->render(geometry::Pose2{0.0, 0.0, 0.0}),
+             (fs::path(d.images_dir) / ("target." + std::string(d.ext))).string());
 }
 
 RunImageWriter::~RunImageWriter() = default;
@@ -398,14 +386,14 @@ void RunImageWriter::finish() {
   Impl& d = *impl_;
   if (d.finished) return;
   d.finished = true;
-  if (d.video) {
-    d.video->close();
-    d.video.reset();  // vpVideoWriter::close() does not finalise the file; its destructor does
-  }
+  if (d.video) d.video->close();
 }
 
 long RunImageWriter::frames() const { return impl_->frames; }
-bool RunImageWriter::videoWritten() const { return impl_->video_frames > 0; }
+bool RunImageWriter::videoWritten() const { return impl_->video && impl_->video->frames() > 0; }
+std::string RunImageWriter::videoFourcc() const { return impl_->video ? impl_->video->fourcc() : std::string(); }
+double RunImageWriter::videoFrameRate() const { return impl_->schedule.videoFrameRate(); }
+const std::vector<double>& RunImageWriter::frameTimes() const { return impl_->frame_times_s; }
 unsigned int RunImageWriter::compositeWidth() const {
   const unsigned int h = static_cast<unsigned int>(impl_->scenario.camera.image_size_px[1]);
   const unsigned int map = impl_->composer.style().map_width_px == 0 ? h : impl_->composer.style().map_width_px;
