@@ -99,6 +99,7 @@ TEST(ClosedLoopSingularStart, StartsInTheBoundedLawAndLeavesTheSingularity) {
   sim::Scenario sc;
   sc.robot.initial_pose = {-5.0, -12.0, -std::atan2(5.0, 12.0)};
   sc.sim.duration_s = 10.0;
+  sc.controller.smc.fov_aware = false;  // the paper's singular start (a scenario's default keeps the scene in view)
   sim::Simulation s(sc);
   bool first = true, left = false;
   s.run([&](const sim::StepRecord& r) {
