@@ -81,6 +81,7 @@ std::string lawLabel(control::Law law) {
     case control::Law::Hold: return "hold (no measurement)";
     case control::Law::Stop: return "stop (degenerate)";
     case control::Law::Depth: return "depth (step 2)";
+    case control::Law::Pbvs: return "pbvs (polar law)";
   }
   return control::toString(law);
 }

@@ -11,6 +11,7 @@ const char* toString(Law law) {
     case Law::Hold: return "hold";
     case Law::Stop: return "stop";
     case Law::Depth: return "depth";
+    case Law::Pbvs: return "pbvs";
   }
   return "unknown";
 }

@@ -222,7 +222,7 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.estimator.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
     key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
 
-    key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper"),
+    key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper; pbvs, the position-based baseline (polar law on the relative pose)"),
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.smc.d; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),
     key("controller.T_s", [](auto& s) -> auto& { return s.controller.smc.T; }, "s", "time to drive the epipoles to zero, T in (18), > 0"),
@@ -239,6 +239,9 @@ std::vector<KeyDef> keyTable() {
     key("controller.depth_M_mps", [](auto& s) -> auto& { return s.controller.smc.Mz; }, "m/s", "step-2 translational gain M_z, > 0"),
     key("controller.depth_boundary_layer_m", [](auto& s) -> auto& { return s.controller.smc.depth_boundary_layer; }, "m", "step 2's boundary layer delta_z, as a depth error (at the believed d): Phi_z = |b_z| delta_z, > 0"),
     key("controller.depth_min_bearing_rad", [](auto& s) -> auto& { return s.controller.smc.depth_min_bearing; }, "rad", "depth unobservable (step 2 not started) when |atan(e_tx(0)/alpha_x)| is below this, in (0, pi/2)"),
+    key("controller.pbvs_k_rho", [](auto& s) -> auto& { return s.controller.pbvs.k_rho; }, "1/s", "pbvs: distance gain k_rho of v = k_rho rho, > 0"),
+    key("controller.pbvs_k_alpha", [](auto& s) -> auto& { return s.controller.pbvs.k_alpha; }, "1/s", "pbvs: bearing gain k_alpha of w = k_alpha alpha + k_beta beta, > pbvs_k_rho"),
+    key("controller.pbvs_k_beta", [](auto& s) -> auto& { return s.controller.pbvs.k_beta; }, "1/s", "pbvs: goal-orientation gain k_beta of w = k_alpha alpha + k_beta beta, < 0"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),

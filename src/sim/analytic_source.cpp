@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "episervo/geometry/epipoles.h"
+#include "episervo/geometry/pose.h"
 #include "episervo/geometry/third_view.h"
 
 namespace episervo {
@@ -19,6 +20,15 @@ void AnalyticSource::measureAt(const geometry::Pose2& pose, control::EpipoleMeas
   m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
   m.initial.e = geometry::thirdViewEpipoles(pose, initial_pose_, alpha_x_);
   m.initial.valid = third_view_ && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
+  // The true relative pose X_t = R X_c + t: the camera's pose in the world (target) frame, t
+  // normalised as an estimate's, its norm kept as the scale.
+  const vpHomogeneousMatrix w_M_c = geometry::cameraPoseInWorld(pose);
+  const Eigen::Vector3d c(w_M_c[0][3], w_M_c[1][3], w_M_c[2][3]);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.pose.R(i, j) = w_M_c[i][j];
+  m.pose.distance_m = c.norm();
+  m.pose.valid = m.pose.distance_m > 0.0 && std::isfinite(m.pose.distance_m);
+  m.pose.t = m.pose.valid ? Eigen::Vector3d(c / m.pose.distance_m) : Eigen::Vector3d::Zero();
 }
 
 void AnalyticSource::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& record,
@@ -35,6 +45,7 @@ void AnalyticSource::measure(const geometry::Pose2& pose, control::EpipoleMeasur
     markFrozenImage(record, 0);
     m.valid = false;
     m.initial.valid = false;  // the third view is as stale as the rest
+    m.pose.valid = false;
   }
 }
 

@@ -4,6 +4,7 @@
 #include "episervo/sim/controllers.h"
 
 #include "episervo/control/epipolar_smc_controller.h"
+#include "episervo/control/pbvs_controller.h"
 #include "episervo/sim/simulation.h"
 
 namespace episervo {
@@ -15,12 +16,17 @@ std::unique_ptr<control::Controller> makeEpipolarSmc(const Scenario &s) {
   return std::make_unique<control::EpipolarSmcController>(taskParameters(s));
 }
 
+std::unique_ptr<control::Controller> makePbvs(const Scenario &s) {
+  return std::make_unique<control::PbvsController>(s.controller.pbvs, s.controller.smc.d);
+}
+
 }  // namespace
 
 const std::vector<ControllerType> &controllerTypes() {
   static const std::vector<ControllerType> types = {
       {"epipolar_smc", makeEpipolarSmc},  // the commuted sliding-mode servo of
                                           // the paper (EpipolarSmcTask)
+      {"pbvs", makePbvs},                 // PBVS baseline: polar law on the relative pose
   };
   return types;
 }

@@ -79,6 +79,7 @@ void ControllerConfig::validate() const {
   requireControllerType(type);
   common::requirePositive(focal_mm, "ControllerConfig::focal_mm");
   smc.validate();
+  pbvs.validate();
 }
 
 void SimConfig::validate() const {

@@ -46,3 +46,7 @@ add_dependencies(episervo_reproduce_tests episervo)
 episervo_add_gtest(episervo_depth_tests
   SOURCES test_depth_correction.cpp
   LIBS episervo_io episervo_core)
+# The PBVS baseline (issue 18) in closed loop on the Fig. 2 starts, analytic epipoles.
+episervo_add_gtest(episervo_pbvs_loop_tests
+  SOURCES test_pbvs_loop.cpp
+  LIBS episervo_io episervo_core)

@@ -12,7 +12,8 @@ enum class Law {
   Terminal,    ///< after T: v = 0, w from (15) with a boundary layer
   Hold,        ///< no valid measurement: zero command
   Stop,        ///< stopped by the caller (stop()): zero command from then on
-  Depth        ///< step 2: depth correction from the third view
+  Depth,       ///< step 2: depth correction from the third view
+  Pbvs         ///< the PBVS baseline's polar law (control/pbvs_controller.h)
 };
 const char* toString(Law law);
 

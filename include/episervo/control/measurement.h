@@ -5,7 +5,7 @@
 /// The epipoles and their branch are what the commuted SMC uses. A measurement source that has
 /// them also gives the image points they were estimated from and the relative pose of the
 /// estimate, for controllers that servo on points (IBVS) or on the pose (PBVS); the analytic
-/// source leaves them empty.
+/// source gives no points and the true relative pose, with its scale.
 
 #include <Eigen/Core>
 
@@ -27,7 +27,10 @@ struct ThirdViewMeasurement {
 struct RelativePose {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
-  bool valid = false;  ///< false: not measured (analytic source) or refused
+  bool valid = false;  ///< false: not measured or refused
+  /// The distance between the camera centres [m] when the source knows it (analytic: the true
+  /// one); 0 when it does not (estimated: images give no scale).
+  double distance_m = 0.0;
 };
 
 /// One measurement, as a controller receives it.
@@ -45,7 +48,8 @@ struct EpipoleMeasurement {
   /// of one landmark, absolute pixels, noise and outliers included), owned by the source and
   /// valid until its next frame; nullptr with the analytic source.
   const vision::Correspondences* points = nullptr;
-  /// The relative pose of the estimate (estimated source, when the estimate was accepted).
+  /// The relative pose: of the estimate (estimated source, when the estimate was accepted), or
+  /// the true one (analytic source).
   RelativePose pose;
 };
 

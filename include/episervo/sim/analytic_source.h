@@ -8,7 +8,8 @@
 namespace episervo {
 namespace sim {
 
-/// Epipoles (5) at the true pose with the TRUE alpha_x, and the pose's branch; with
+/// Epipoles (5) at the true pose with the TRUE alpha_x, the pose's branch and the true relative
+/// pose (control::RelativePose, with distance_m); with
 /// `controller.depth_correction`, the third view (the pair (initial, current)) from the poses
 /// too. In camera frames (a frame fault configured) a frozen frame repeats the previous
 /// measurement, and the frozen-image monitor refuses it once the robot has moved.

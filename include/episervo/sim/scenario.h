@@ -19,6 +19,7 @@
 #include "episervo/common/config_error.h"
 #include "episervo/common/units.h"
 #include "episervo/control/epipolar_smc_params.h"
+#include "episervo/control/pbvs_controller.h"
 #include "episervo/geometry/pose.h"
 #include "episervo/robot/unicycle.h"
 #include "episervo/vision/camera.h"
@@ -69,6 +70,8 @@ struct ControllerConfig {
   /// The task's parameters, `controller.*` (alpha_x and control_period are derived, not keys:
   /// taskParameters() in sim/simulation.h).
   control::EpipolarSmcParams smc;
+  /// The PBVS baseline's gains, `controller.pbvs_k_*` (its scale without a metric pose: smc.d, `controller.d_m`).
+  control::PbvsParams pbvs;
   void validate() const;
 };
 

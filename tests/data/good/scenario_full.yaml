@@ -25,7 +25,7 @@ epipoles:
   refit_threshold_px: 2.5
   max_sampson_rms_px: 6
 controller:
-  type: epipolar_smc
+  type: pbvs
   focal_mm: 6.3
   d_m: 10
   T_s: 80
@@ -42,6 +42,9 @@ controller:
   depth_M_mps: 0.4
   depth_boundary_layer_m: 0.15
   depth_min_bearing_rad: 0.07
+  pbvs_k_rho: 0.25
+  pbvs_k_alpha: 0.6
+  pbvs_k_beta: -0.12
 sim:
   dt_s: 0.02
   duration_s: 90

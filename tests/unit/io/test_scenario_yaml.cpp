@@ -76,6 +76,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.smc.Mz, b.controller.smc.Mz);
   EXPECT_EQ(a.controller.smc.depth_boundary_layer, b.controller.smc.depth_boundary_layer);
   EXPECT_EQ(a.controller.smc.depth_min_bearing, b.controller.smc.depth_min_bearing);
+  EXPECT_EQ(a.controller.type, b.controller.type);
+  EXPECT_EQ(a.controller.pbvs.k_rho, b.controller.pbvs.k_rho);
+  EXPECT_EQ(a.controller.pbvs.k_alpha, b.controller.pbvs.k_alpha);
+  EXPECT_EQ(a.controller.pbvs.k_beta, b.controller.pbvs.k_beta);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_ratio, b.epipoles.estimator.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_px, b.epipoles.estimator.min_parallax_px);
@@ -276,8 +280,6 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
     // Analytic epipoles refuse image noise and outliers (they act on image points): this
     // fixture sets both, so the default of epipoles.source is checked on its own below.
     if (doc.name == "epipoles.source") continue;
-    // One controller is registered (sim/controllers.cpp): the fixture can only name the default.
-    if (doc.name == "controller.type") continue;
     const sim::Scenario reset =
         io::loadScenario(dataPath("good/scenario_full.yaml"), {doc.name + "=" + doc.default_value});
     EXPECT_NE(io::resolvedScenarioYaml(reset), full) << doc.name;
@@ -350,8 +352,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 17 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 60u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 20 (3 of them pbvs) + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 63u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

@@ -10,6 +10,7 @@
 
 #include "episervo/control/epipolar_smc_controller.h"
 #include "episervo/control/epipolar_smc_task.h"
+#include "episervo/control/pbvs_controller.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/geometry/pose.h"
 #include "episervo/io/scene_yaml.h"
@@ -40,6 +41,18 @@ TEST(ControllerRegistry, BuildsTheCommutedSmcByDefault) {
   EXPECT_EQ(smc->task().getParameters().kc, s.controller.smc.kc);
 }
 
+TEST(ControllerRegistry, BuildsThePbvsBaselineByName) {
+  sim::Scenario s;
+  s.controller.type = "pbvs";
+  s.controller.pbvs.k_rho = 0.3;
+  s.controller.pbvs.k_alpha = 0.9;
+  EXPECT_NO_THROW(s.validate());
+  const auto controller = sim::makeController(s);
+  ASSERT_NE(dynamic_cast<const ctl::PbvsController *>(controller.get()), nullptr);
+  s.controller.pbvs.k_alpha = 0.3;  // k_alpha - k_rho > 0 is a stability condition
+  EXPECT_THROW(s.validate(), episervo::ConfigError);
+}
+
 // Refused by the scenario's validation (so at load time, where the key table
 // names the key, file and line: tests/data/bad_set.txt), and by the registry
 // itself for a caller that did not validate.
@@ -54,7 +67,7 @@ TEST(ControllerRegistry, AnUnknownTypeIsAConfigErrorNamingTheMember) {
     } catch (const episervo::ConfigError &e) {
       EXPECT_EQ(e.member(), &s.controller.type);
       EXPECT_EQ(e.name(), "ControllerConfig::type");
-      EXPECT_EQ(e.message(), "expected one of epipolar_smc, got \"ibvs\"");
+      EXPECT_EQ(e.message(), "expected one of epipolar_smc|pbvs, got \"ibvs\"");
     }
   }
   EXPECT_THROW(sim::Simulation{s}, episervo::ConfigError);
@@ -117,7 +130,18 @@ TEST(AnalyticSource, GivesEquationFiveAndThePosesBranch) {
   EXPECT_EQ(m.e.etx, e.etx);
   EXPECT_TRUE(m.valid);
   EXPECT_EQ(m.points, nullptr);  // no image points
-  EXPECT_FALSE(m.pose.valid);
+  // The true relative pose X_t = R X_c + t: t the current centre (x, 0, z) / d in the target
+  // frame, R = wRc (rotation of -phi about y), and the true distance d (the PBVS baseline's scale).
+  // Tolerance 1e-15: one division and ViSP's cos/sin of phi.
+  ASSERT_TRUE(m.pose.valid);
+  const double d = std::hypot(4.0, 14.0);
+  EXPECT_NEAR(m.pose.distance_m, d, 1e-15);
+  EXPECT_NEAR(m.pose.t.x(), -4.0 / d, 1e-15);
+  EXPECT_NEAR(m.pose.t.y(), 0.0, 1e-15);
+  EXPECT_NEAR(m.pose.t.z(), -14.0 / d, 1e-15);
+  EXPECT_NEAR(m.pose.R(0, 2), -std::sin(pose.phi), 1e-15);
+  EXPECT_NEAR(m.pose.R(2, 2), std::cos(pose.phi), 1e-15);
+  EXPECT_NEAR(m.pose.R(1, 1), 1.0, 1e-15);
   EXPECT_FALSE(record.frame);  // read every control period: no camera frame
 }
 
