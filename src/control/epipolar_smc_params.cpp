@@ -27,6 +27,27 @@ void EpipolarSmcParams::validate() const {
   requirePositive(Mz, "EpipolarSmcParams::Mz");
   requirePositive(depth_boundary_layer, "EpipolarSmcParams::depth_boundary_layer");
   requireOpen(depth_min_bearing, 0.0, kHalfPi, "(0, pi/2)", "EpipolarSmcParams::depth_min_bearing");
+  requirePositive(fov_half_width, "EpipolarSmcParams::fov_half_width");
+  requireNonNegative(fov_margin, "EpipolarSmcParams::fov_margin");
+  requirePositive(fov_ratio, "EpipolarSmcParams::fov_ratio");
+  if (!(fov_reference_fraction > 0.0 && fov_reference_fraction <= 1.0))
+    throw ConfigError(&fov_reference_fraction, "EpipolarSmcParams::fov_reference_fraction",
+                      "expected a number in (0, 1], got " + show(fov_reference_fraction));
+  requireNonNegative(fov_axis_margin, "EpipolarSmcParams::fov_axis_margin");
+  requireOpen(fov_reverse_bearing, 0.0, kHalfPi, "(0, pi/2)", "EpipolarSmcParams::fov_reverse_bearing");
+  requireOpen(fov_switch_bearing, 0.0, fov_reverse_bearing, "(0, fov_reverse_bearing)",
+              "EpipolarSmcParams::fov_switch_bearing");
+}
+
+void EpipolarSmcParams::validateFieldOfView() const {
+  validate();
+  const auto below = [this](const double& margin, const char* name) {
+    if (!(margin < fov_half_width))
+      throw ConfigError(&margin, name, "expected less than fov_half_width = " + common::show(fov_half_width) +
+                                           " px, got " + common::show(margin));
+  };
+  below(fov_margin, "EpipolarSmcParams::fov_margin");
+  below(fov_axis_margin, "EpipolarSmcParams::fov_axis_margin");
 }
 
 }  // namespace control

@@ -46,6 +46,10 @@ add_dependencies(episervo_reproduce_tests episervo)
 episervo_add_gtest(episervo_depth_tests
   SOURCES test_depth_correction.cpp
   LIBS episervo_io episervo_core)
+# Keeping the scene in view (issue 14): visibility reporting, the FOV-aware servo on the room scene.
+episervo_add_gtest(episervo_fov_loop_tests
+  SOURCES test_fov_loop.cpp
+  LIBS episervo_app episervo_io episervo_core)
 # The PBVS baseline (issue 18) in closed loop on the Fig. 2 starts, analytic epipoles.
 episervo_add_gtest(episervo_pbvs_loop_tests
   SOURCES test_pbvs_loop.cpp

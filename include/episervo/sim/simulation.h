@@ -40,6 +40,8 @@
 namespace episervo {
 namespace sim {
 
+class LandmarkVisibility;
+
 /// The task's parameters in a scenario: controller.smc, with the two values it derives rather
 /// than holds, alpha_x = Scenario::believedAlphaX() and control_period = sim.dt_s (here only).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
@@ -49,6 +51,8 @@ public:
   /// Validates the scenario (ConfigError), builds the controller and the measurement source,
   /// and initialises the controller from the measurement at t = 0.
   /// \param scene required when epipoles.source is estimated (copied); may be null otherwise.
+  ///        With any source, a scene gives each StepRecord its `visible` count (sim/visibility.h);
+  ///        it never changes the trajectory of an analytic run.
   /// \throws ConfigError (key `scene`) when the estimated source has no scene or its first
   ///         estimate, at the initial pose, is refused; (key `controller.type`) for an unknown controller.
   explicit Simulation(const Scenario& scenario, const vision::Scene* scene = nullptr);
@@ -88,6 +92,7 @@ private:
   long steps_ = 0;
   vision::Scene scene_;
   std::unique_ptr<MeasurementSource> source_;
+  std::unique_ptr<LandmarkVisibility> visibility_;  ///< with a scene, any source
   control::EpipoleMeasurement measurement_;
   EstimateRecord estimate_;
   long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate

@@ -42,6 +42,13 @@ controller:
   depth_M_mps: 0.4
   depth_boundary_layer_m: 0.15
   depth_min_bearing_rad: 0.07
+  fov_aware: false
+  fov_margin_px: 60
+  fov_ratio: 0.8
+  fov_reference_fraction: 0.85
+  fov_axis_margin_px: 10
+  fov_reverse_bearing_deg: 42
+  fov_switch_bearing_deg: 35
   pbvs_k_rho: 0.25
   pbvs_k_alpha: 0.6
   pbvs_k_beta: -0.12
@@ -55,6 +62,7 @@ sim:
 output:
   images: every_n
   images_every_n: 5
+  image_format: jpg
   video: false
   plots: true
 faults:

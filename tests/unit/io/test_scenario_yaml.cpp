@@ -76,6 +76,13 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.smc.Mz, b.controller.smc.Mz);
   EXPECT_EQ(a.controller.smc.depth_boundary_layer, b.controller.smc.depth_boundary_layer);
   EXPECT_EQ(a.controller.smc.depth_min_bearing, b.controller.smc.depth_min_bearing);
+  EXPECT_EQ(a.controller.smc.fov_aware, b.controller.smc.fov_aware);
+  EXPECT_EQ(a.controller.smc.fov_margin, b.controller.smc.fov_margin);
+  EXPECT_EQ(a.controller.smc.fov_ratio, b.controller.smc.fov_ratio);
+  EXPECT_EQ(a.controller.smc.fov_reference_fraction, b.controller.smc.fov_reference_fraction);
+  EXPECT_EQ(a.controller.smc.fov_axis_margin, b.controller.smc.fov_axis_margin);
+  EXPECT_EQ(a.controller.smc.fov_reverse_bearing, b.controller.smc.fov_reverse_bearing);
+  EXPECT_EQ(a.controller.smc.fov_switch_bearing, b.controller.smc.fov_switch_bearing);
   EXPECT_EQ(a.controller.type, b.controller.type);
   EXPECT_EQ(a.controller.pbvs.k_rho, b.controller.pbvs.k_rho);
   EXPECT_EQ(a.controller.pbvs.k_alpha, b.controller.pbvs.k_alpha);
@@ -94,6 +101,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.sim.seed, b.sim.seed);
   EXPECT_EQ(a.output.images, b.output.images);
   EXPECT_EQ(a.output.images_every_n, b.output.images_every_n);
+  EXPECT_EQ(a.output.image_format, b.output.image_format);
   EXPECT_EQ(a.output.video, b.output.video);
   EXPECT_EQ(a.output.plots, b.output.plots);
   EXPECT_EQ(a.faults.drop_probability, b.faults.drop_probability);
@@ -267,6 +275,7 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
   EXPECT_EQ(s.output.images, sim::OutputConfig::Images::EveryN);
   EXPECT_EQ(s.output.images_every_n, 5);
+  EXPECT_EQ(s.output.image_format, sim::OutputConfig::ImageFormat::Jpg);
   EXPECT_FALSE(s.output.video);
   EXPECT_TRUE(s.output.plots);
   EXPECT_EQ(s.faults.drop_probability, 0.05);
@@ -352,8 +361,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 20 (3 of them pbvs) + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 63u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 27 (3 of them pbvs) + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 70u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -538,6 +547,26 @@ TEST(Validate, NamesTheKey) {
   s = {};
   s.controller.smc.singular_amplitude = std::nan("");
   EXPECT_EQ(keyOf(s), "controller.singular_ecx_px");
+  s = {};
+  s.controller.smc.fov_margin = 320;  // half of the default 640 px image: no bound left
+  EXPECT_EQ(keyOf(s), "controller.fov_margin_px");
+  s = {};
+  s.camera.image_size_px = {200, 150};
+  s.controller.smc.fov_axis_margin = 100;
+  s.controller.smc.fov_margin = 10;
+  EXPECT_EQ(keyOf(s), "controller.fov_axis_margin_px");
+  s = {};
+  s.controller.smc.fov_ratio = 0;
+  EXPECT_EQ(keyOf(s), "controller.fov_ratio");
+  s = {};
+  s.controller.smc.fov_reference_fraction = 1.5;
+  EXPECT_EQ(keyOf(s), "controller.fov_reference_fraction");
+  s = {};
+  s.controller.smc.fov_reverse_bearing = M_PI / 2;
+  EXPECT_EQ(keyOf(s), "controller.fov_reverse_bearing_deg");
+  s = {};
+  s.controller.smc.fov_switch_bearing = s.controller.smc.fov_reverse_bearing;  // not below it
+  EXPECT_EQ(keyOf(s), "controller.fov_switch_bearing_deg");
   s = {};
   s.sim.converged_x_m = 0;
   EXPECT_EQ(keyOf(s), "sim.converged_x_m");
