@@ -361,8 +361,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 27 (3 of them pbvs) + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 70u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 27 (3 of them pbvs) + sim 6 + output 5 + faults 11
+  EXPECT_EQ(docs.size(), 71u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
