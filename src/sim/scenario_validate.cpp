@@ -80,6 +80,7 @@ void ControllerConfig::validate() const {
   requireControllerType(type);
   common::requirePositive(focal_mm, "ControllerConfig::focal_mm");
   smc.validate();
+  pbvs.validate();
 }
 
 void SimConfig::validate() const {

@@ -50,3 +50,7 @@ episervo_add_gtest(episervo_depth_tests
 episervo_add_gtest(episervo_fov_loop_tests
   SOURCES test_fov_loop.cpp
   LIBS episervo_app episervo_io episervo_core)
+# The PBVS baseline (issue 18) in closed loop on the Fig. 2 starts, analytic epipoles.
+episervo_add_gtest(episervo_pbvs_loop_tests
+  SOURCES test_pbvs_loop.cpp
+  LIBS episervo_io episervo_core)
