@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "episervo/geometry/epipoles.h"
-#include "episervo/geometry/pose.h"
 #include "episervo/geometry/third_view.h"
 
 namespace episervo {
@@ -20,12 +19,13 @@ void AnalyticSource::measureAt(const geometry::Pose2& pose, control::EpipoleMeas
   m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
   m.initial.e = geometry::thirdViewEpipoles(pose, initial_pose_, alpha_x_);
   m.initial.valid = third_view_ && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
-  // The true relative pose X_t = R X_c + t: the camera's pose in the world (target) frame, t
-  // normalised as an estimate's, its norm kept as the scale.
-  const vpHomogeneousMatrix w_M_c = geometry::cameraPoseInWorld(pose);
-  const Eigen::Vector3d c(w_M_c[0][3], w_M_c[1][3], w_M_c[2][3]);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m.pose.R(i, j) = w_M_c[i][j];
+  // The true relative pose X_t = R X_c + t: the camera's pose in the world (target) frame
+  // (geometry::cameraPoseInWorld, written out here in fixed-size algebra: the ViSP matrices
+  // allocate, and the analytic loop allocates nothing), t normalised as an estimate's, its norm
+  // kept as the scale.
+  const double cphi = std::cos(pose.phi), sphi = std::sin(pose.phi);
+  m.pose.R << cphi, 0.0, -sphi, 0.0, 1.0, 0.0, sphi, 0.0, cphi;
+  const Eigen::Vector3d c(pose.x, 0.0, pose.z);
   m.pose.distance_m = c.norm();
   m.pose.valid = m.pose.distance_m > 0.0 && std::isfinite(m.pose.distance_m);
   m.pose.t = m.pose.valid ? Eigen::Vector3d(c / m.pose.distance_m) : Eigen::Vector3d::Zero();

@@ -44,6 +44,9 @@ sim::Scenario analytic(double x, double z, double phi_deg, bool depth) {
   sim::Scenario sc;
   sc.robot.initial_pose = {x, z, phi_deg * kDeg};
   sc.controller.smc.depth_correction = depth;
+  // Step 2 corrects what the paper's references (18) leave: the FOV-aware references of a scenario's
+  // default turn earlier and leave, e.g. from (8, -15, -25 deg), 6 cm instead of the metres these cases need.
+  sc.controller.smc.fov_aware = false;
   sc.sim.duration_s = sc.controller.smc.T + 20.0;
   return sc;
 }
@@ -114,9 +117,6 @@ TEST(DepthAnalyticShortT, CorrectsTheDepthStepOneLeaves) {
   sim::Scenario with = analytic(8, -15, -25, true), without = analytic(8, -15, -25, false);
   with.controller.smc.T = without.controller.smc.T = 30.0;
   with.sim.duration_s = without.sim.duration_s = 60.0;
-  // The paper's references (18): the FOV-aware ones of a scenario's default turn earlier and leave
-  // only 0.2 m at T = 30 s from this start, not the depth error this test needs step 1 to leave.
-  with.controller.smc.fov_aware = without.controller.smc.fov_aware = false;
   const Outcome a = runScenario(with), b = runScenario(without);
   EXPECT_GT(std::fabs(b.summary.final_pose.z), 3.0);
   // What is left is the lateral error of step 1 seen along the bearing from C0: |x| |z0 / x0|.
