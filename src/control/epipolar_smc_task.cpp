@@ -173,7 +173,9 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     // Terminal phase: v = 0; rotate in place until e_cx = e_tx, which holds iff phi = 0
     // (e_cx = alpha tan(phi - psi), e_tx = -alpha tan(psi)), whatever alpha and d are.
     law_ = Law::Terminal;
-    u = boundedLaw(p.M, p.N, 0.0, saturate(m.e.ecx - m.e.etx, terminalBoundaryLayer()));
+    const double err = m.heading_measured && std::isfinite(m.phi) ? p.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4))
+                                                                  : m.e.ecx - m.e.etx;
+    u = boundedLaw(p.M, p.N, 0.0, saturate(err, terminalBoundaryLayer()));
   } else if (angles_.singular_distance < p.Th) {
     law_ = Law::Bounded;
     const double b = -in.sin_phi_minus_psi;  // (17)

@@ -80,7 +80,9 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal"};
+      "initial_valid", "initial_inliers", "initial_refusal",
+      "handover", "resection_inliers", "resection_rms_px", "resection_x", "resection_z", "resection_phi_rad",
+      "resection_refusal"};
   return columns;
 }
 
@@ -170,6 +172,14 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, static_cast<long>(tv.valid ? 1 : 0));
   p = put(p, end, static_cast<long>(tv.inliers));
   p = put(p, tv.refusal ? tv.refusal : "");
+  const sim::HandoverRecord& h = r.handover;
+  p = put(p, end, static_cast<long>(h.used ? 1 : 0));
+  p = put(p, end, static_cast<long>(h.inliers));
+  p = put(p, end, h.rms_px);
+  p = put(p, end, h.pose.x);
+  p = put(p, end, h.pose.z);
+  p = put(p, end, h.pose.phi);
+  p = put(p, h.refusal ? h.refusal : "");
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }
@@ -204,6 +214,9 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["simulated_time_s"] = s.simulated_time_s;
   j["depth_correction"] = s.depth_correction;
   j["depth_step_start_s"] = s.depth_step_start_s >= 0.0 ? nlohmann::ordered_json(s.depth_step_start_s) : nlohmann::ordered_json();
+  j["handover"] = s.handover;
+  j["handover_start_s"] = s.handover_start_s >= 0.0 ? nlohmann::ordered_json(s.handover_start_s) : nlohmann::ordered_json();
+  j["resection_rows"] = s.resection_rows;
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
   nlohmann::ordered_json faults;

@@ -46,6 +46,11 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Estimator>> enumNames(si
           {"essential", E::Essential}};
 }
 
+std::vector<std::pair<std::string, sim::EpipolesConfig::Handover>> enumNames(sim::EpipolesConfig::Handover) {
+  using H = sim::EpipolesConfig::Handover;
+  return {{"off", H::Off}, {"resection", H::Resection}};
+}
+
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
   using I = sim::OutputConfig::Images;
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
@@ -177,6 +182,7 @@ KeyDef key(std::string name, Access access, std::string unit, std::string descri
 using Source = sim::EpipolesConfig::Source;
 using Estimator = sim::EpipolesConfig::Estimator;
 using Images = sim::OutputConfig::Images;
+using Handover = sim::EpipolesConfig::Handover;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
 std::vector<KeyDef> keyTable() {
@@ -207,6 +213,10 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
     key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.handover", [](auto& s) -> auto& { return s.epipoles.handover; }, "-", "near-goal hand-over of the measurement: " + choices<Handover>() + " (resection: epipoles from the current camera resected against the scene triangulated from the pair (initial, target); README, Near the goal)"),
+    key("epipoles.handover_distance", [](auto& s) -> auto& { return s.epipoles.handover_distance; }, "1", "hand over when the resected distance to the target is below this many initial distances (or the epipolar estimate has no parallax); back above twice it; in (0, 1]"),
+    key("epipoles.resection_threshold_px", [](auto& s) -> auto& { return s.epipoles.resection_threshold_px; }, "px", "resection inlier threshold on the reprojection error (3/4 of it: the reconstruction's Sampson distance); ~2-3 x 2 sigma at the goal; > 0"),
+    key("epipoles.resection_max_rms_px", [](auto& s) -> auto& { return s.epipoles.resection_max_rms_px; }, "px", "refuse a resection whose inliers' RMS reprojection error exceeds this (sigma gives ~2 sigma at the goal), > 0"),
 
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.d_m; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),

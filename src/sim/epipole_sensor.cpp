@@ -59,6 +59,8 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
       rng_current_(sc.sim.seed, 1),
       third_view_(sc.controller.depth_correction),
       estimator_initial_(optionsOf(sc.epipoles)) {
+  if (sc.epipoles.handover == EpipolesConfig::Handover::Resection)
+    handover_ = std::make_unique<ResectionHandover>(sc.epipoles, believed_camera_, sc.sim.seed, third_view_);
   vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
   if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.min_points))
     throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +
@@ -106,24 +108,10 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
 
   m.valid = st.accepted() && std::isfinite(estimate_.epipoles.ecx) && std::isfinite(estimate_.epipoles.etx);
   m.rotation_only = false;
+  m.heading_measured = false;
   if (m.valid) {
     m.e = estimate_.epipoles;
-    const geometry::Branch& b = estimate_.branch;
-    const bool same_as_current =
-        b.target_in_front == branch_.target_in_front && b.current_behind_target == branch_.current_behind_target;
-    const bool same_as_candidate = b.target_in_front == candidate_.target_in_front &&
-                                   b.current_behind_target == candidate_.current_behind_target;
-    if (same_as_current) {
-      candidate_frames_ = 0;
-    } else {
-      candidate_frames_ = same_as_candidate ? candidate_frames_ + 1 : 1;
-      candidate_ = b;
-      if (candidate_frames_ >= kBranchFrames) {
-        branch_ = b;
-        candidate_frames_ = 0;
-      }
-    }
-    m.branch = branch_;
+    m.branch = estimate_.branch;
   } else if (st.degenerate && !st.too_few_points && !st.high_residual) {
     // No parallax: if the homography is a rotation, the camera centre is at the target's and
     // the heading is still measured (the terminal rotation needs nothing else).
@@ -136,6 +124,47 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
       rec.refusal = "";
     }
   }
+  if (handover_) applyHandover(st, m, rec);
+  first_frame_ = false;
+  if (m.valid && !m.rotation_only) m.branch = filterBranch(m.branch);
+}
+
+geometry::Branch EpipoleSensor::filterBranch(const geometry::Branch& b) {
+  const bool same_as_current =
+      b.target_in_front == branch_.target_in_front && b.current_behind_target == branch_.current_behind_target;
+  const bool same_as_candidate =
+      b.target_in_front == candidate_.target_in_front && b.current_behind_target == candidate_.current_behind_target;
+  if (same_as_current) {
+    candidate_frames_ = 0;
+  } else {
+    candidate_frames_ = same_as_candidate ? candidate_frames_ + 1 : 1;
+    candidate_ = b;
+    if (candidate_frames_ >= kBranchFrames) {
+      branch_ = b;
+      candidate_frames_ = 0;
+    }
+  }
+  return branch_;
+}
+
+void EpipoleSensor::applyHandover(const vision::EstimatorStats& st, control::EpipoleMeasurement& m,
+                                  EstimateRecord& rec) {
+  if (first_frame_) {
+    // The pair (initial, target): this frame's points are the initial image. Its epipoles become C0's,
+    // so that step 1's references and step 2's e_cx(0), e_tx(0) agree with every resected measurement.
+    if (!handover_->initialize(matches_).accepted()) return;
+    handover_->fill(m);
+    m.initial.valid = false;  // zero baseline to the initial image at this frame
+    rec.flags |= kFlagResection;
+    rec.refusal = "";
+    return;
+  }
+  // No parallax: refused as degenerate (not for a high residual or too few points), or rotation-only.
+  const bool no_parallax = (st.degenerate && !st.too_few_points && !st.high_residual) || m.rotation_only;
+  if (!handover_->update(matches_, st.accepted() && !m.rotation_only && m.valid, no_parallax)) return;
+  handover_->fill(m);
+  rec.flags = (rec.flags & ~kFlagRotationOnly) | kFlagResection;
+  rec.refusal = "";
 }
 
 void EpipoleSensor::measureThirdView(control::ThirdViewMeasurement& m) {

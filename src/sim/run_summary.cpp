@@ -33,6 +33,10 @@ void RunStatistics::add(const StepRecord& r) {
   s_.faults.add(r.faults, r.estimate.frame && (r.estimate.flags & kFlagFrozenImage));
   if (r.third_view.step == control::Step::Depth && s_.depth_step_start_s < 0.0) s_.depth_step_start_s = r.t;
   if (r.third_view.step == control::Step::DepthUnobservable) s_.depth_correction = "unobservable";
+  if (r.handover.used && r.step > 0) {
+    ++s_.resection_rows;
+    if (s_.handover_start_s < 0.0) s_.handover_start_s = r.t;
+  }
   if (r.t <= T_ && r.measurement_valid) {
     sum_c_ += r.sc * r.sc;
     sum_t_ += r.st * r.st;
@@ -50,6 +54,9 @@ RunSummary RunStatistics::finish() const {
   if (!depth_enabled_) out.depth_correction = "off";
   else if (out.depth_step_start_s >= 0.0) out.depth_correction = "started";
   else if (std::string(out.depth_correction) != "unobservable") out.depth_correction = "not_started";
+  if (!handover_enabled_) out.handover = "off";
+  else if (!handover_ready_) out.handover = "unavailable";
+  else out.handover = out.resection_rows > 0 ? "used" : "not_used";
   if (n_track_ > 0) {
     out.mse_xi_c_px2 = sum_c_ / static_cast<double>(n_track_);
     out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);

@@ -126,6 +126,11 @@ void Scenario::validate() const {
   requirePositive("epipoles.rotation_tolerance", epipoles.rotation_tolerance);
   requireNonNegative("epipoles.refit_threshold_px", epipoles.refit_threshold_px);
   requirePositive("epipoles.max_sampson_rms_px", epipoles.max_sampson_rms_px);
+  requireFinite("epipoles.handover_distance", epipoles.handover_distance);
+  if (!(epipoles.handover_distance > 0.0 && epipoles.handover_distance <= 1.0))
+    throw ConfigError("epipoles.handover_distance", "expected a number in (0, 1], got " + show(epipoles.handover_distance));
+  requirePositive("epipoles.resection_threshold_px", epipoles.resection_threshold_px);
+  requirePositive("epipoles.resection_max_rms_px", epipoles.resection_max_rms_px);
   // Image noise and outliers act on image points: they need the estimated source.
   if (epipoles.source == EpipolesConfig::Source::Analytic) {
     if (camera.noise_px > 0.0)

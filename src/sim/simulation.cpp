@@ -1,5 +1,6 @@
 #include "episervo/sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -25,7 +26,12 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   p.N = c.N;
   p.singular_amplitude = c.singular_ecx_px;
   p.boundary_layer = c.boundary_layer_px;
-  p.control_period = sc.sim.dt_s;
+  // The boundary layers keep the discrete loop gain at most 1 per measurement update: with
+  // measurements in camera frames (estimated epipoles, or frame faults) a new one arrives every camera
+  // period, and the command computed from it is held that long (at 30 Hz and dt = 10 ms, a terminal
+  // layer sized for dt gave a loop gain of 3.3 per frame: a +-0.5 deg limit cycle of the heading).
+  const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
+  p.control_period = framed ? std::max(sc.sim.dt_s, 1.0 / sc.camera.rate_hz) : sc.sim.dt_s;
   p.depth_correction = c.depth_correction;
   p.Mz = c.depth_M_mps;
   p.depth_boundary_layer = c.depth_boundary_layer_m;
@@ -85,8 +91,9 @@ bool Simulation::measure(long k) {
     sensor_->measure(pose_, measurement_, estimate_, faults_.get());
     // Degenerate and nothing else: a model that does not fit its own points (outliers) says
     // nothing about the parallax, and a rotation-only frame measured the heading.
+    // A frame the hand-over measured from the resected pose is not refused.
     const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) &&
-                                    !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual));
+                                    !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual | kFlagResection));
     // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
     if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
   } else {
@@ -134,6 +141,7 @@ bool Simulation::step(StepRecord& r) {
   if (k_ == 0) r.estimate.frame = framed();
   r.faults = frame_faults_;
   recordThirdView(r);
+  if (sensor_ && sensor_->handover()) r.handover = sensor_->handover()->record();
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
@@ -164,6 +172,7 @@ RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observe
   RunStatistics stats(scenario_.name, scenario_.controller.T_s, scenario_.sim.converged_x_m,
                       scenario_.sim.converged_phi_deg * kDegToRad, scenario_.sim.passed_target_m);
   stats.setDepthCorrection(scenario_.controller.depth_correction);
+  stats.setHandover(sensor_ && sensor_->handover(), sensor_ && sensor_->handover() && sensor_->handover()->ready());
   StepRecord r;
   while (step(r)) {
     stats.add(r);

@@ -149,6 +149,7 @@ const FileCase kScenarioFiles[] = {
   {"list_wrong_length.yaml",            3, "robot.initial_pose",      "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
   {"bad_enum.yaml",                     3, "epipoles.source",         "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
   {"bad_enum_estimator.yaml",           3, "epipoles.estimator",      "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential, got \"ransac\"; did you mean `fm_ransac`?"},
+  {"bad_enum_handover.yaml",            3, "epipoles.handover",       "expected one of off|resection, got \"resect\"; did you mean `resection`?"},
   {"seed_overflow.yaml",                3, "sim.seed",                "expected a non-negative integer, got 18446744073709551616 (out of range)"},
   {"image_size_overflow.yaml",          3, "camera.image_size_px[1]", "expected an integer, got 4294967296 (out of range)"},
   {"number_out_of_range.yaml",          3, "controller.d_m",          "expected a finite number, got 1e999 (out of range)"},
@@ -201,6 +202,8 @@ const FileCase kScenarioFiles[] = {
   {"confidence_one.yaml",               3, "epipoles.confidence",     "expected a number in (0, 1), got 1"},
   {"refit_threshold_negative.yaml",     3, "epipoles.refit_threshold_px", "expected a number >= 0, got -1"},
   {"max_sampson_rms_negative.yaml",     3, "epipoles.max_sampson_rms_px", "expected a number > 0, got -1"},
+  {"handover_distance_zero.yaml",       3, "epipoles.handover_distance", "expected a number in (0, 1], got 0"},
+  {"resection_threshold_zero.yaml",     3, "epipoles.resection_threshold_px", "expected a number > 0, got 0"},
   // image size and pixel size
   {"image_size_zero.yaml",              3, "camera.image_size_px",    "expected [width, height] both > 0, got [640, 0]"},
   {"image_width_negative.yaml",         3, "camera.image_size_px",    "expected [width, height] both > 0, got [-640, 480]"},

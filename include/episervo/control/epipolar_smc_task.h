@@ -25,8 +25,9 @@
 ///    (\f$e_{cx} = \alpha_x\tan(\phi-\psi)\f$, \f$e_{tx} = -\alpha_x\tan\psi\f$), whatever the
 ///    true \f$\alpha_x\f$ and d; \f$\Phi = \max(\Phi_0, \alpha_{x,e} N\,\Delta t)\f$ keeps the
 ///    discrete loop gain at most 1 (no limit cycle). When a measurement is rotation-only
-///    (no parallax: estimated epipoles at the goal), the same rotation uses
-///    \f$\alpha_{x,e}\tan\phi\f$ in place of \f$e_{cx}-e_{tx}\f$ (equal to first order).
+///    (no parallax: estimated epipoles at the goal), or carries a measured heading (the near-goal
+///    hand-over), the same rotation uses \f$\alpha_{x,e}\tan\phi\f$ in place of \f$e_{cx}-e_{tx}\f$
+///    (equal to first order).
 ///
 /// The quantities \f$\sin(\phi-\psi), \cos^2(\phi-\psi), \cos^2\psi\f$ come from the epipoles and the
 /// branch (geometry::anglesFromEpipoles), with \f$d = d_e > 0\f$ and \f$\alpha_x = \alpha_{x,e}\f$ the
@@ -80,7 +81,7 @@ struct EpipolarSmcParams {
   double N = 0.4;             ///< (15) [rad/s], > 0
   double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
   double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
-  double control_period = 0.01;       ///< Delta t [s], > 0
+  double control_period = 0.01;       ///< Delta t [s], > 0: the period of the measurement updates (the control period, or the camera period when they come in frames), which the boundary layers are sized for
   bool depth_correction = false;      ///< enable step 2 (depth from the third view)
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
@@ -123,8 +124,12 @@ struct EpipoleMeasurement {
   /// only the rotation to the target view is known, as `phi` (from the infinite homography).
   /// The task then enters the terminal phase and turns in place to phi = 0.
   bool rotation_only = false;
-  double phi = 0.0;        ///< with rotation_only: heading relative to the target view [rad]
+  double phi = 0.0;        ///< with rotation_only or heading_measured: heading relative to the target view [rad]
   ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
+  /// The heading is measured (the near-goal hand-over's resected pose, sim/resection_handover.h): the
+  /// terminal rotation then turns on alpha_x tan(phi), as for a rotation-only measurement, instead of on
+  /// its proxy e_cx - e_tx (equal to first order, whose noise grows as the robot nears the target's plane).
+  bool heading_measured = false;
 };
 
 class EpipolarSmcTask {

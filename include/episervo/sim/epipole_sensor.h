@@ -18,13 +18,21 @@
 /// (current, initial) with a second estimator, from the same current points (one image, one noise
 /// draw) matched to the initial image by landmark id: landmarks seen in all three views. It gives
 /// EpipoleMeasurement::initial (e_i = the epipole in the initial image, e'_i in the current one).
+///
+/// Near-goal hand-over (`epipoles.handover: resection`, sim/resection_handover.h): the first frame's
+/// correspondences (initial image, target image) are reconstructed; every later frame the current camera
+/// is resected against that scene and, when the switching condition holds, the measurement (epipoles,
+/// branch, third view) comes from the resected pose (flag kFlagResection). The branch filter applies to
+/// whichever source the frame's measurement comes from.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "episervo/control/epipolar_smc_task.h"
 #include "episervo/sim/faults.h"
 #include "episervo/sim/random.h"
+#include "episervo/sim/resection_handover.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
 #include "episervo/vision/camera.h"
@@ -63,6 +71,8 @@ public:
   const vision::ImagePoints& initialPoints() const { return initial_; }
   /// Third view: the last frame's estimator statistics of the pair (current, initial).
   const EstimateRecord& lastThirdViewRecord() const { return third_record_; }
+  /// The near-goal hand-over (nullptr when `epipoles.handover` is off).
+  const ResectionHandover* handover() const { return handover_.get(); }
 
 private:
   const vision::Scene& scene_;
@@ -83,6 +93,14 @@ private:
   geometry::Branch candidate_;
   int candidate_frames_ = 0;
   FrozenImageMonitor frozen_monitor_;  ///< an image identical to the previous one while the robot moved: refused
+  /// The branch passed to the task for this frame's raw branch \p b (kBranchFrames agreeing frames to change).
+  geometry::Branch filterBranch(const geometry::Branch& b);
+  // Near-goal hand-over.
+  /// Frame 0: reconstructs (and measures C0's epipoles); later frames: resects and, if the switching
+  /// condition holds, replaces the measurement with the resected pose's.
+  void applyHandover(const vision::EstimatorStats& st, control::EpipoleMeasurement& m, EstimateRecord& rec);
+  std::unique_ptr<ResectionHandover> handover_;
+  bool first_frame_ = true;
   // Third view (depth correction).
   void measureThirdView(control::ThirdViewMeasurement& m);
   bool third_view_ = false;
@@ -106,6 +124,7 @@ enum EstimateFlag : std::uint32_t {
   kFlagRotationOnly = 1u << 6,   ///< degenerate with a rotation-only homography: heading measured (no parallax left)
   kFlagFrozenImage = 1u << 7,    ///< the image is the previous one although the robot moved: stale, refused (sim/faults.h)
   kFlagHighResidual = 1u << 8,   ///< the inliers' RMS Sampson distance exceeds epipoles.max_sampson_rms_px: refused
+  kFlagResection = 1u << 9,      ///< the measurement comes from the resected pose (near-goal hand-over), not from F
 };
 
 }  // namespace sim

@@ -33,6 +33,12 @@ struct RunSummary {
   /// "not_started" (the switching condition never held) or "started".
   const char* depth_correction = "off";
   double depth_step_start_s = -1.0;  ///< time step 2 started [s]; -1 if it did not
+  /// Near-goal hand-over: "off" (not asked), "unavailable" (the reconstruction of the pair (initial,
+  /// target) was refused: the run is the epipolar one), "not_used" (no frame after t = 0 was measured
+  /// from the resection) or "used".
+  const char* handover = "off";
+  double handover_start_s = -1.0;  ///< first time after t = 0 a measurement came from the resection [s]; -1 if none
+  long resection_rows = 0;         ///< rows whose measurement came from the resection (t > 0)
 };
 
 /// Accumulates a RunSummary from StepRecords.
@@ -56,6 +62,14 @@ private:
 public:
   /// Whether the run asked for the depth correction (sets RunSummary::depth_correction).
   void setDepthCorrection(bool enabled) { depth_enabled_ = enabled; }
+  /// Whether the run asked for the hand-over, and whether its reconstruction was accepted.
+  void setHandover(bool enabled, bool ready) {
+    handover_enabled_ = enabled;
+    handover_ready_ = ready;
+  }
+
+private:
+  bool handover_enabled_ = false, handover_ready_ = false;
 };
 
 }  // namespace sim

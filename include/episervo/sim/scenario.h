@@ -54,6 +54,7 @@ struct CameraConfig {
 struct EpipolesConfig {
   enum class Source { Analytic, Estimated };
   enum class Estimator { Fm8Point, FmRansac, UsacMagsac, UsacAccurate, Essential };
+  enum class Handover { Off, Resection };
   Source source = Source::Analytic;            ///< `analytic` (eq. 5) or `estimated` (from image points)
   Estimator estimator = Estimator::Fm8Point;   ///< `fm_8point`, `fm_ransac`, `usac_magsac`, `usac_accurate`, `essential`
   double ransac_threshold_px = 1.0;            ///< inlier threshold of robust estimators [px]
@@ -65,6 +66,12 @@ struct EpipolesConfig {
   double rotation_tolerance = 0.1;             ///< a degenerate frame whose homography is this close to a rotation measures the heading, > 0
   double max_sampson_rms_px = 8.0;             ///< refuse an estimate whose inliers' RMS Sampson distance exceeds this [px] (high_residual), > 0
   double refit_threshold_px = 0.0;             ///< robust estimators: re-classify all points within this Sampson distance and re-fit [px]; 0 = off, >= 0
+  /// Near-goal hand-over of the measurement (sim/resection_handover.h): `off`, or `resection` (epipoles
+  /// from the current camera resected against the scene triangulated from the pair (initial, target)).
+  Handover handover = Handover::Off;
+  double handover_distance = 0.2;       ///< hand over below this resected distance [initial distances], in (0, 1]
+  double resection_threshold_px = 4.0;  ///< resection inlier threshold (reprojection error) [px]; 3/4 of it for the reconstruction's Sampson distance; > 0
+  double resection_max_rms_px = 3.0;    ///< refuse a resection whose inliers' RMS reprojection error exceeds this [px], > 0
 };
 
 struct ControllerConfig {

@@ -35,6 +35,18 @@ struct ThirdViewRecord {
   const char* refusal = "";              ///< estimated source: its refusal, "" when accepted
 };
 
+/// What the near-goal hand-over did at a frame (sim/resection_handover.h; log columns `handover`,
+/// `resection_*`). Held between frames, like EstimateRecord.
+struct HandoverRecord {
+  bool used = false;         ///< this frame's measurement came from the resected pose
+  bool active = false;       ///< the hand-over state after this frame
+  bool valid = false;        ///< the resection was accepted
+  int inliers = 0;           ///< its inliers
+  double rms_px = -1.0;      ///< their RMS reprojection error [px]; -1: not computed
+  geometry::Pose2 pose;      ///< the last accepted resected pose [initial distances, initial distances, rad]
+  const char* refusal = "";  ///< the resection's refusal, "" when accepted or not attempted
+};
+
 struct StepRecord {
   long step = 0;                 ///< control period index, from 0
   double t = 0.0;                ///< time [s]
@@ -52,6 +64,7 @@ struct StepRecord {
   EstimateRecord estimate;       ///< estimated source: the frame's statistics (held between frames)
   std::uint32_t faults = 0;      ///< FaultBit bits (sim/faults.h) of the frame due at this step
   ThirdViewRecord third_view;    ///< depth correction (step 2)
+  HandoverRecord handover;       ///< near-goal hand-over (estimated source with `epipoles.handover: resection`)
 };
 
 }  // namespace sim

@@ -24,6 +24,10 @@ epipoles:
   rotation_tolerance: 0.07
   refit_threshold_px: 2.5
   max_sampson_rms_px: 6
+  handover: resection
+  handover_distance: 0.3
+  resection_threshold_px: 5
+  resection_max_rms_px: 3.5
 controller:
   focal_mm: 6.3
   d_m: 10

@@ -81,6 +81,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.epipoles.rotation_tolerance, b.epipoles.rotation_tolerance);
   EXPECT_EQ(a.epipoles.refit_threshold_px, b.epipoles.refit_threshold_px);
   EXPECT_EQ(a.epipoles.max_sampson_rms_px, b.epipoles.max_sampson_rms_px);
+  EXPECT_EQ(a.epipoles.handover, b.epipoles.handover);
+  EXPECT_EQ(a.epipoles.handover_distance, b.epipoles.handover_distance);
+  EXPECT_EQ(a.epipoles.resection_threshold_px, b.epipoles.resection_threshold_px);
+  EXPECT_EQ(a.epipoles.resection_max_rms_px, b.epipoles.resection_max_rms_px);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
   EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
@@ -347,8 +351,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 16 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 59u);
+  // name, scene + robot 3 + camera 6 + epipoles 15 + controller 16 + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 63u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

@@ -1,0 +1,77 @@
+#include "episervo/sim/resection_handover.h"
+
+#include <cmath>
+
+#include "episervo/geometry/epipoles.h"
+#include "episervo/geometry/third_view.h"
+
+namespace episervo {
+namespace sim {
+
+ResectionHandover::ResectionHandover(const EpipolesConfig& config, const vision::CameraModel& believed,
+                                     std::uint64_t seed, bool third_view)
+    : camera_(believed), handover_distance_(config.handover_distance), third_view_(third_view) {
+  // The Sampson distance of a correspondence has the spread sigma of one coordinate; the reprojection error of a
+  // resected point near the goal carries the current and the target noise, sqrt(2) sigma per coordinate (a 2-D norm of
+  // RMS 2 sigma): 3/4 of the resection's threshold is the same number of sigmas.
+  reconstruction_options_.threshold_px = 0.75 * config.resection_threshold_px;
+  reconstruction_options_.min_points = config.min_points;
+  reconstruction_options_.seed = seed;
+  resection_options_.threshold_px = config.resection_threshold_px;
+  resection_options_.max_rms_px = config.resection_max_rms_px;
+  resection_options_.min_points = config.min_points;
+}
+
+const vision::ReconstructionStats& ResectionHandover::initialize(const vision::Correspondences& frame0) {
+  reconstruction_stats_ = vision::reconstructPlanar(frame0, camera_, reconstruction_options_, scene_);
+  ready_ = reconstruction_stats_.accepted();
+  pose_ = scene_.initial;
+  record_ = HandoverRecord{};
+  record_.pose = pose_;
+  record_.used = ready_;  // frame 0's measurement: C0's epipoles
+  record_.valid = ready_;
+  record_.refusal = reconstruction_stats_.refusalReason();
+  return reconstruction_stats_;
+}
+
+bool ResectionHandover::update(const vision::Correspondences& frame, bool epipolar_accepted, bool epipolar_degenerate) {
+  record_.used = false;
+  record_.valid = false;
+  record_.inliers = 0;
+  record_.rms_px = -1.0;
+  record_.refusal = "";
+  if (!ready_) return false;
+  geometry::Pose2 p = pose_;
+  const vision::ResectionStats st = resection_.resect(scene_, frame.ids, frame.current, camera_, resection_options_, p);
+  record_.inliers = static_cast<int>(st.inliers);
+  record_.rms_px = st.rms_px;
+  record_.refusal = st.refusalReason();
+  if (!st.accepted()) return false;  // never acted on; the state is kept
+  record_.valid = true;
+  pose_ = p;
+  record_.pose = p;
+  const double distance = std::hypot(p.x, p.z);  // [initial distances]
+  if (!record_.active && (distance < handover_distance_ || epipolar_degenerate))
+    record_.active = true;
+  else if (record_.active && distance > 2.0 * handover_distance_ && epipolar_accepted)
+    record_.active = false;
+  record_.used = record_.active;
+  return record_.used;
+}
+
+void ResectionHandover::fill(control::EpipoleMeasurement& m) const {
+  const double alpha = camera_.alphaX();
+  m.e = geometry::analyticEpipoles(pose_, alpha);
+  m.branch = geometry::analyticBranch(pose_);
+  m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
+  m.rotation_only = false;
+  m.heading_measured = true;
+  m.phi = pose_.phi;
+  if (third_view_) {
+    m.initial.e = geometry::thirdViewEpipoles(pose_, scene_.initial, alpha);
+    m.initial.valid = std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
+  }
+}
+
+}  // namespace sim
+}  // namespace episervo

@@ -1,0 +1,3 @@
+# not a hand-over
+epipoles:
+  handover: resect

@@ -1,0 +1,3 @@
+# a hand-over distance of zero (never hands over)
+epipoles:
+  handover_distance: 0

@@ -1,0 +1,3 @@
+# a zero resection threshold
+epipoles:
+  resection_threshold_px: 0
