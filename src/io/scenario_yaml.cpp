@@ -43,7 +43,9 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Estimator>> enumNames(si
           {"fm_ransac", E::FmRansac},
           {"usac_magsac", E::UsacMagsac},
           {"usac_accurate", E::UsacAccurate},
-          {"essential", E::Essential}};
+          {"essential", E::Essential},
+          {"planar", E::Planar},
+          {"planar_ransac", E::PlanarRansac}};
 }
 
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
@@ -198,7 +200,7 @@ std::vector<KeyDef> keyTable() {
 
     key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
     key("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator; }, "-", "estimator of estimated epipoles: " + choices<Estimator>()),
-    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
+    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.ransac_threshold_px; }, "px", "inlier threshold of robust estimators (planar_ransac: Sampson distance), ~3 sigma, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
     key("epipoles.degenerate_frames_to_stop", [](auto& s) -> auto& { return s.epipoles.degenerate_frames_to_stop; }, "1", "this many consecutive degenerate frames (no parallax: goal reached) end the servo, law `stop`, >= 1"),
@@ -206,7 +208,7 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.min_parallax_px", [](auto& s) -> auto& { return s.epipoles.min_parallax_px; }, "px", "an estimate is degenerate (refused) when a homography fits within this RMS, >= 0"),
     key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
-    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.refit_threshold_px; }, "px", "robust F estimators (not planar_ransac): re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
 
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.d_m; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),

@@ -17,6 +17,8 @@ vision::EstimatorMethod methodOf(EpipolesConfig::Estimator e) {
     case EpipolesConfig::Estimator::UsacMagsac: return vision::EstimatorMethod::UsacMagsac;
     case EpipolesConfig::Estimator::UsacAccurate: return vision::EstimatorMethod::UsacAccurate;
     case EpipolesConfig::Estimator::Essential: return vision::EstimatorMethod::Essential;
+    case EpipolesConfig::Estimator::Planar: return vision::EstimatorMethod::Planar;
+    case EpipolesConfig::Estimator::PlanarRansac: return vision::EstimatorMethod::PlanarRansac;
   }
   return vision::EstimatorMethod::Fm8Point;
 }

@@ -1,3 +1,3 @@
 # Vision: camera model, projection of the scene, noise and outliers, epipole estimation.
-# OpenCV is used only inside epipole_estimator.cpp.
-target_sources(episervo_core PRIVATE camera.cpp epipole_estimator.cpp)
+# OpenCV is used only inside epipole_estimator.cpp (planar_fundamental.cpp: Eigen only).
+target_sources(episervo_core PRIVATE camera.cpp epipole_estimator.cpp planar_fundamental.cpp)

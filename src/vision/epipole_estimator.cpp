@@ -1,5 +1,6 @@
 // The only translation unit of the core that sees OpenCV.
 #include "episervo/vision/epipole_estimator.h"
+#include "episervo/vision/planar_fundamental.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +30,15 @@ int openCvFundamentalFlag(EstimatorMethod method) {
     case EstimatorMethod::FmRansac: return cv::FM_RANSAC;
     case EstimatorMethod::UsacMagsac: return cv::USAC_MAGSAC;
     case EstimatorMethod::UsacAccurate: return cv::USAC_ACCURATE;
-    case EstimatorMethod::Essential: break;
+    case EstimatorMethod::Essential:
+    case EstimatorMethod::Planar:
+    case EstimatorMethod::PlanarRansac: break;
   }
   return -1;
+}
+
+bool isPlanar(EstimatorMethod method) {
+  return method == EstimatorMethod::Planar || method == EstimatorMethod::PlanarRansac;
 }
 
 /// Copies a cv::Mat known to be 3x3 into Eigen; false if it is not a finite 3x3 matrix.
@@ -191,6 +198,8 @@ const char* toString(EstimatorMethod method) {
     case EstimatorMethod::UsacMagsac: return "usac_magsac";
     case EstimatorMethod::UsacAccurate: return "usac_accurate";
     case EstimatorMethod::Essential: return "essential";
+    case EstimatorMethod::Planar: return "planar";
+    case EstimatorMethod::PlanarRansac: return "planar_ransac";
   }
   return "unknown";
 }
@@ -199,7 +208,8 @@ void EstimatorOptions::validate() const {
   auto fail = [](const char* field, const char* rule) {
     throw std::invalid_argument(std::string("EstimatorOptions.") + field + " " + rule);
   };
-  if (openCvFundamentalFlag(method) < 0 && method != EstimatorMethod::Essential) fail("method", "is unknown");
+  if (openCvFundamentalFlag(method) < 0 && method != EstimatorMethod::Essential && !isPlanar(method))
+    fail("method", "is unknown");
   if (!(ransac_threshold_px > 0.0) || !std::isfinite(ransac_threshold_px)) fail("ransac_threshold_px", "must be > 0");
   if (!(confidence > 0.0 && confidence < 1.0)) fail("confidence", "must be in (0, 1)");
   if (max_iterations <= 0) fail("max_iterations", "must be > 0");
@@ -233,6 +243,8 @@ struct EpipoleEstimator::Workspace {
   std::vector<cv::Point2d> current_refit, target_refit;  // refitOnAllPoints: the next inlier set
   std::vector<std::size_t> index_refit;
   cv::Mat mask, cheirality;
+  std::vector<Eigen::Vector2d> centred_current, centred_target;  // planar methods: usable points, centred
+  PlanarWorkspace planar;
 };
 
 EpipoleEstimator::EpipoleEstimator(const EstimatorOptions& options)
@@ -284,8 +296,19 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
   const cv::Matx33d K = toCv(camera.K());
   cv::Mat model;
   ws.mask.release();
+  bool no_planar_model = false;
   try {
-    if (options_.method == EstimatorMethod::Essential) {
+    if (isPlanar(options_.method)) {
+      // No planar model (the points fit a family of them: no parallax, e.g. a pure rotation): the unconstrained
+      // F of all points stands in, so that the degeneracy test still judges the data; refused below either way.
+      Eigen::Matrix3d F_planar;
+      no_planar_model = !fitPlanar(camera, F_planar);
+      if (no_planar_model && !eightPoint(ws.current, ws.target, F_planar)) {
+        stats.wrong_shape = true;
+        return stats;
+      }
+      model = cv::Mat(toCv(F_planar));
+    } else if (options_.method == EstimatorMethod::Essential) {
       model = cv::findEssentialMat(ws.current, ws.target, K, cv::RANSAC, options_.confidence,
                                    options_.ransac_threshold_px, options_.max_iterations, ws.mask);
     } else {
@@ -346,10 +369,10 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
   }
 
   // 3. Double-precision re-fit on the inliers.
-  if (options_.refine && options_.method != EstimatorMethod::Essential) {
+  if (options_.refine && openCvFundamentalFlag(options_.method) >= 0) {
     Eigen::Matrix3d refined;
     if (eightPoint(ws.current_in, ws.target_in, refined)) F = refined;
-  } else if (options_.refine) {
+  } else if (options_.refine && options_.method == EstimatorMethod::Essential) {
     // Essential: the same linear fit in normalised camera coordinates K^-1 x, then the
     // closest essential matrix (singular values (s, s, 0)).
     const Eigen::Matrix3d Kinv = Kd.inverse();
@@ -379,7 +402,7 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
 
   // 3b. Robust methods: re-classify ALL points against the re-fitted F and fit again.
   if (options_.refit_threshold_px > 0.0 && options_.method != EstimatorMethod::Fm8Point &&
-      options_.method != EstimatorMethod::Essential)
+      openCvFundamentalFlag(options_.method) >= 0)
     refitOnAllPoints(camera, min_points, F, stats, out);
   out.F = F;
 
@@ -400,7 +423,7 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
   //    best unconstrained F (linear, on the same inliers), whatever the method (an essential
   //    matrix has fewer degrees of freedom and would look worse than it is).
   double f_lin_rms = stats.sampson_rms_px;
-  if (!(options_.refine && options_.method != EstimatorMethod::Essential)) {
+  if (!(options_.refine && openCvFundamentalFlag(options_.method) >= 0)) {  // F is not that fit
     Eigen::Matrix3d F_lin;
     if (eightPoint(ws.current_in, ws.target_in, F_lin)) {
       sampsonSquared(F_lin, ws.current_in, ws.target_in, ws.d2_f);
@@ -422,6 +445,10 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
   stats.homography_rms_px = h_rms;
   stats.parallax_ratio = f_lin_rms > 0.0 ? h_rms / f_lin_rms : kInf;
   stats.degenerate = h_rms < options_.min_parallax_px || stats.parallax_ratio < options_.min_parallax_ratio;
+  if (no_planar_model) {
+    stats.wrong_shape = !stats.degenerate;
+    return stats;
+  }
 
   // 6. Branch by cheirality: E = K^T F K decomposed on the inliers.
   const Eigen::Matrix3d E = Kd.transpose() * F * Kd;
@@ -453,6 +480,38 @@ EstimatorStats EpipoleEstimator::estimate(const Correspondences& matches, const 
     stats.wrong_shape = true;
   }
   return stats;
+}
+
+bool EpipoleEstimator::fitPlanar(const CameraModel& camera, Eigen::Matrix3d& F) {
+  // Centred usable points; Planar: linear fit on all (then, with refine, Sampson refinement);
+  // PlanarRansac: ransacPlanar, threshold on the Sampson distance.
+  Workspace& ws = *workspace_;
+  const Eigen::Vector2d principal_point(camera.u0(), camera.v0());
+  ws.centred_current.clear();
+  ws.centred_target.clear();
+  for (std::size_t k = 0; k < ws.current.size(); ++k) {
+    ws.centred_current.emplace_back(Eigen::Vector2d(ws.current[k].x, ws.current[k].y) - principal_point);
+    ws.centred_target.emplace_back(Eigen::Vector2d(ws.target[k].x, ws.target[k].y) - principal_point);
+  }
+  const PlanarPoints points{ws.centred_current.data(), ws.centred_target.data(), ws.centred_current.size()};
+  PlanarFundamental model;
+  if (options_.method == EstimatorMethod::Planar) {
+    if (!fitPlanarLinear(points, model)) return false;
+    if (options_.refine) refinePlanarSampson(points, model, ws.planar);
+    ws.mask.release();  // all points are inliers
+  } else {
+    PlanarRansacOptions o;
+    o.threshold_px = options_.ransac_threshold_px;
+    o.confidence = options_.confidence;
+    o.max_iterations = options_.max_iterations;
+    o.refine = options_.refine;
+    o.cheirality = {camera.alphaX(), camera.alphaY()};
+    if (!ransacPlanar(points, o, ws.planar, model).success) return false;
+    ws.mask.create(static_cast<int>(points.size), 1, CV_8U);
+    std::copy(ws.planar.inliers.begin(), ws.planar.inliers.end(), ws.mask.ptr<std::uint8_t>());
+  }
+  F = model.absolute(principal_point);
+  return F.allFinite() && F.norm() > 0.0;
 }
 
 void EpipoleEstimator::refitOnAllPoints(const CameraModel& camera, std::size_t min_points, Eigen::Matrix3d& F,

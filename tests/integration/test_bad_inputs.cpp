@@ -148,7 +148,7 @@ const FileCase kScenarioFiles[] = {
   {"wrong_type_map_key.yaml",           2, "",                        "expected a plain scalar as a map key"},
   {"list_wrong_length.yaml",            3, "robot.initial_pose",      "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
   {"bad_enum.yaml",                     3, "epipoles.source",         "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
-  {"bad_enum_estimator.yaml",           3, "epipoles.estimator",      "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential, got \"ransac\"; did you mean `fm_ransac`?"},
+  {"bad_enum_estimator.yaml",           3, "epipoles.estimator",      "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential|planar|planar_ransac, got \"ransac\"; did you mean `fm_ransac`?"},
   {"seed_overflow.yaml",                3, "sim.seed",                "expected a non-negative integer, got 18446744073709551616 (out of range)"},
   {"image_size_overflow.yaml",          3, "camera.image_size_px[1]", "expected an integer, got 4294967296 (out of range)"},
   {"number_out_of_range.yaml",          3, "controller.d_m",          "expected a finite number, got 1e999 (out of range)"},

@@ -90,17 +90,28 @@ void expectNoiseBounds(const std::vector<Outcome>& runs, const std::string& what
               worst_phi / kDeg);
 }
 
-class EstimatedFig2 : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(EstimatedFig2, NoiseFreeConvergesWithin2cmAnd1Degree) {
-  const Outcome o = run(GetParam(), {"epipoles.source=estimated", "scene=" + std::string(EPISERVO_SOURCE_DIR) +
-                                                                          "/scenes/default.yaml"});
-  expectSafe(o, GetParam());
-  EXPECT_LE(std::fabs(o.summary.final_pose.x), 0.02);
-  EXPECT_LE(std::fabs(o.summary.final_pose.phi), 1.0 * kDeg);
+void expectNoiseFreeConvergence(const std::string& scenario, const std::string& estimator) {
+  const Outcome o = run(scenario, {"epipoles.source=estimated", "epipoles.estimator=" + estimator,
+                                   "scene=" + std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml"});
+  expectSafe(o, scenario + " " + estimator);
+  EXPECT_LE(std::fabs(o.summary.final_pose.x), 0.02) << estimator;
+  EXPECT_LE(std::fabs(o.summary.final_pose.phi), 1.0 * kDeg) << estimator;
+  EXPECT_EQ(o.summary.hold_steps, 0) << estimator << ": noise-free frames are never refused before the end";
 }
 
+class EstimatedFig2 : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EstimatedFig2, NoiseFreeConvergesWithin2cmAnd1Degree) { expectNoiseFreeConvergence(GetParam(), "fm_8point"); }
+
 INSTANTIATE_TEST_SUITE_P(Poses, EstimatedFig2, ::testing::Values("fig2_a", "fig2_b", "fig2_c"));
+
+// The planar-motion estimators in the loop, through the scenario key (measured: both end at x = -5.6 mm,
+// the same path as fm_8point's to 1e-11 m; phi -0.18 and +0.46 deg).
+class EstimatedFig2Planar : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EstimatedFig2Planar, NoiseFreeConvergesWithin2cmAnd1Degree) { expectNoiseFreeConvergence("fig2_a", GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Estimators, EstimatedFig2Planar, ::testing::Values("planar", "planar_ransac"));
 
 TEST(EstimatedNoise, PaperNoiseExperimentOver10Seeds) {
   // (-7, -20, -12 deg), sigma = 1 px on both images, T = 120 s, FM_8POINT (config/scenarios/fig6_noise.yaml).

@@ -53,9 +53,10 @@ struct CameraConfig {
 
 struct EpipolesConfig {
   enum class Source { Analytic, Estimated };
-  enum class Estimator { Fm8Point, FmRansac, UsacMagsac, UsacAccurate, Essential };
+  enum class Estimator { Fm8Point, FmRansac, UsacMagsac, UsacAccurate, Essential, Planar, PlanarRansac };
   Source source = Source::Analytic;            ///< `analytic` (eq. 5) or `estimated` (from image points)
-  Estimator estimator = Estimator::Fm8Point;   ///< `fm_8point`, `fm_ransac`, `usac_magsac`, `usac_accurate`, `essential`
+  Estimator estimator = Estimator::Fm8Point;   ///< `fm_8point`, `fm_ransac`, `usac_magsac`, `usac_accurate`,
+                                               ///< `essential`, `planar`, `planar_ransac`
   double ransac_threshold_px = 1.0;            ///< inlier threshold of robust estimators [px]
   double confidence = 0.999;                   ///< RANSAC confidence, (0, 1)
   int min_points = 8;                          ///< fewer visible correspondences: the estimate is refused

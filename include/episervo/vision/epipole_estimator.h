@@ -54,9 +54,12 @@ enum class EstimatorMethod {
   UsacMagsac,    ///< cv::findFundamentalMat(USAC_MAGSAC): MAGSAC++
   UsacAccurate,  ///< cv::findFundamentalMat(USAC_ACCURATE): GC-RANSAC with local optimisation
   Essential,     ///< cv::findEssentialMat(RANSAC, 5-point) with K; F = K^-T E K^-1
+  Planar,        ///< planar motion (planar_fundamental.h): linear fit of F's 4 entries on all points (not robust)
+  PlanarRansac,  ///< planar motion: 3-point RANSAC, local optimisation, cheirality, Sampson refinement
 };
 
-/// "fm_8point", "fm_ransac", "usac_magsac", "usac_accurate", "essential" (the scenario's names).
+/// "fm_8point", "fm_ransac", "usac_magsac", "usac_accurate", "essential", "planar", "planar_ransac"
+/// (the scenario's names).
 const char* toString(EstimatorMethod method);
 
 /// Options of the estimator (PoseLib's RansacOptions style). Distances in pixels are image
@@ -66,7 +69,8 @@ struct EstimatorOptions {
   EstimatorMethod method = EstimatorMethod::Fm8Point;
   /// Robust methods: inlier threshold [px], > 0: the distance of a point to its epipolar line
   /// (FM_RANSAC: the larger of the two images' distances; also used to classify inliers when
-  /// OpenCV falls back to LMedS below 15 points). Take about 2.5 to 3 sigma of the pixel noise.
+  /// OpenCV falls back to LMedS below 15 points; PlanarRansac: the Sampson distance). Take about
+  /// 2.5 to 3 sigma of the pixel noise.
   double ransac_threshold_px = 1.0;
   double confidence = 0.999;         ///< robust methods: RANSAC confidence, in (0, 1)
   int max_iterations = 1000;         ///< robust methods: iteration cap, > 0
@@ -77,6 +81,8 @@ struct EstimatorOptions {
   /// OpenCV's fundamental-matrix code works on single-precision points, and FM_RANSAC and
   /// findEssentialMat return a minimal-sample solution without a final fit, so this improves
   /// both the noise-free precision (to ~1e-8 px) and the accuracy under noise.
+  /// Planar, PlanarRansac: minimise the Sampson distance of the inliers (refinePlanarSampson) after the
+  /// linear fit or RANSAC; false: the linear fit (Planar) or the local optimisation's (PlanarRansac).
   bool refine = true;
   /// Degeneracy, absolute floor: refuse when the best homography explains the inliers within
   /// this RMS Sampson distance [px] (no usable parallax even without noise: pure rotation,
@@ -109,6 +115,7 @@ struct EstimatorOptions {
   /// camera, and fit F again (8-point) each time; the inliers, the degeneracy test and the
   /// branch then use the final set. Take about 3 sigma of the pixel noise (a correspondence's
   /// Sampson distance has the standard deviation of one pixel coordinate). 0: OpenCV's mask. >= 0.
+  /// Not used by PlanarRansac, which classifies every point against its final model itself.
   double refit_threshold_px = 0.0;
 
   /// \throws std::invalid_argument naming the first offending field.
@@ -153,7 +160,8 @@ struct EstimatorStats {
 
   bool too_few_points = false;       ///< refusing: fewer than max(8, min_points) usable points, or inliers
   bool wrong_shape = false;          ///< refusing: OpenCV returned nothing, several stacked solutions (9x3),
-                                     ///< a non-finite matrix, or threw
+                                     ///< a non-finite matrix, or threw; planar methods: no unique planar
+                                     ///< model although the points are not degenerate
   bool degenerate = false;           ///< refusing: a homography explains the points (no parallax): pure rotation,
                                      ///< tiny baseline, planar scene
   bool epipole_at_infinity = false;  ///< refusing: an epipole is (numerically) at infinity
@@ -193,6 +201,8 @@ public:
   EstimatorStats estimate(const Correspondences& matches, const CameraModel& camera, EpipoleEstimate& out);
 
 private:
+  /// Planar methods: F (absolute pixels) and ws.mask from the usable points; false if no model.
+  bool fitPlanar(const CameraModel& camera, Eigen::Matrix3d& F);
   void refitOnAllPoints(const CameraModel& camera, std::size_t min_points, Eigen::Matrix3d& F, EstimatorStats& stats,
                         EpipoleEstimate& out);
   struct Workspace;

@@ -42,6 +42,8 @@
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
+#include "episervo/vision/camera.h"
+#include "episervo/vision/planar_fundamental.h"
 
 #if !EPISERVO_ALLOC_HOOKS
 extern "C" {
@@ -501,5 +503,54 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
     counted = counting.counters();
   }
   EXPECT_EQ(sim.task().getStep(), ec::Step::Depth);
+  EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
+}
+
+// The planar-motion solvers (vision/planar_fundamental.h) on a frame of 120 correspondences (sigma = 1 px,
+// 20 % outliers): once their workspace holds the points, the linear fit, the Sampson refinement, the
+// relative pose and RANSAC allocate nothing.
+TEST(Allocations, PlanarSolversAllocateNothingAfterWarmUp) {
+  namespace ev = episervo::vision;
+  const ev::CameraModel camera(600.0, 600.0, 640, 480);
+  es::Random rng(5, 0);
+  ev::Scene scene;
+  for (int i = 0; i < 160; ++i)
+    scene.landmarks.push_back({{rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 0.5), rng.uniform(2.0, 14.0)}, {1, 0, 0}});
+  ev::ImagePoints target_image, current_image;
+  ev::projectLandmarks(scene, eg::Pose2{}, camera, target_image);
+  ev::projectLandmarks(scene, eg::Pose2{-1.0, -4.0, -10.0 * kDeg}, camera, current_image);
+  ev::Correspondences matches;
+  ev::matchCorrespondences(current_image, target_image, matches);
+  ev::corruptCurrentPoints(matches, {1.0, 0.2}, camera, rng);
+  std::vector<Eigen::Vector2d> current, target;
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    current.push_back(camera.toCentred(matches.current[i]));
+    target.push_back(camera.toCentred(matches.target[i]));
+  }
+  ASSERT_GE(current.size(), 100u);
+  const ev::PlanarPoints points{current.data(), target.data(), current.size()};
+  ev::PlanarRansacOptions options;
+  options.threshold_px = 3.0;
+  options.cheirality = {600.0, 600.0};
+  ev::PlanarWorkspace workspace;
+  ev::PlanarFundamental model;
+  ev::PlanarMotion motion;
+  ASSERT_TRUE(ev::ransacPlanar(points, options, workspace, model).success);  // warm-up: sizes the workspace
+  Counters counted;
+  double sink = 0.0;
+  {
+    Counting counting;
+    for (int i = 0; i < 100; ++i) {
+      ev::PlanarFundamental linear;
+      sink += ev::fitPlanarLinear(points, linear);
+      sink += ev::refinePlanarSampson(points, linear, workspace);
+      sink += static_cast<double>(ev::planarRelativePose(linear, options.cheirality, points, nullptr, motion,
+                                                         workspace.front.data()));
+      options.seed = static_cast<std::uint64_t>(i);
+      sink += static_cast<double>(ev::ransacPlanar(points, options, workspace, model).inliers);
+    }
+    counted = counting.counters();
+  }
+  EXPECT_TRUE(std::isfinite(sink));
   EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
 }

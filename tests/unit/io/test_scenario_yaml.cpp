@@ -164,7 +164,7 @@ const BadCase kBadScenarios[] = {
   {"inf_in_list.yaml",                 "robot.initial_pose[1]", 5, "infinity is not allowed"},
   {"list_wrong_length.yaml",           "robot.initial_pose",    3, "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
   {"bad_enum.yaml",                    "epipoles.source",       3, "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
-  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential"},
+  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential|planar|planar_ransac"},
   {"syntax_error.yaml",                "",                      4, "invalid YAML"},
   {"not_a_map.yaml",                   "",                      2, "expected a map of scenario keys"},
   {"two_documents.yaml",               "",                      4, "expected one YAML document"},

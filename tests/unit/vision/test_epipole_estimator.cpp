@@ -24,9 +24,10 @@ using namespace episervo::vision::testing;
 
 namespace {
 
-const EstimatorMethod kAllMethods[] = {EstimatorMethod::Fm8Point, EstimatorMethod::FmRansac,
-                                       EstimatorMethod::UsacMagsac, EstimatorMethod::UsacAccurate,
-                                       EstimatorMethod::Essential};
+const EstimatorMethod kAllMethods[] = {EstimatorMethod::Fm8Point,     EstimatorMethod::FmRansac,
+                                       EstimatorMethod::UsacMagsac,   EstimatorMethod::UsacAccurate,
+                                       EstimatorMethod::Essential,    EstimatorMethod::Planar,
+                                       EstimatorMethod::PlanarRansac};
 
 /// Direction error [deg] of the current epipole, atan(ecx / alpha), modulo pi (the epipole
 /// is a projective point: +-infinity are the same direction).
@@ -622,13 +623,7 @@ TEST(EpipoleRefit, ShortBaselineWithOutliersComesCloseToTheOracle) {
     ev::addPixelNoise(m.target, 1.0, rng);
     ev::corruptCurrentPoints(m, {1.0, 0.2}, camera, rng);
     ev::Correspondences truth_only;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      if (m.is_outlier[i]) continue;
-      truth_only.ids.push_back(m.ids[i]);
-      truth_only.current.push_back(m.current[i]);
-      truth_only.target.push_back(m.target[i]);
-      truth_only.is_outlier.push_back(0);
-    }
+    trueInliersOf(m, truth_only);
     const double ecx_true = eg::analyticEpipoles(pose, kAlpha).ecx;
     ev::EpipoleEstimate eo, ep, er;
     const ev::EstimatorStats so = oracle.estimate(truth_only, camera, eo);

@@ -61,6 +61,18 @@ inline void makeCorrespondences(const Scene& scene, const geometry::Pose2& pose,
   matchCorrespondences(current, target, out);
 }
 
+/// The correspondences of \p m that corruptCurrentPoints() did not replace (is_outlier == 0), in \p out.
+inline void trueInliersOf(const Correspondences& m, Correspondences& out) {
+  out.clear();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m.is_outlier[i]) continue;
+    out.ids.push_back(m.ids[i]);
+    out.current.push_back(m.current[i]);
+    out.target.push_back(m.target[i]);
+    out.is_outlier.push_back(0);
+  }
+}
+
 }  // namespace testing
 }  // namespace vision
 }  // namespace episervo

@@ -1,0 +1,148 @@
+// Cost of the planar-motion estimator: the pure solvers (planar_fundamental.h) and the whole
+// EpipoleEstimator::estimate per frame, next to fm_8point, on the room scene.
+//
+//   build/tests/bench/bench_planar [--benchmark_filter=Ransac]
+//
+// 16 prepared frames: the room scene (scenes/default.yaml's landmarks), the paper's camera, robot
+// poses x in [-3, 3] m, z in [-12, -2] m looking at the target within +-10 deg, sigma = 1 px on both
+// images; state.range(0) = outlier percentage of the current points. Counter `points`: mean number of
+// correspondences per frame (55-66 here: the issue #16 target is stated at 60 points).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "../unit/vision/scene_landmarks.h"
+#include "../unit/vision/vision_fixtures.h"
+#include "episervo/geometry/epipoles.h"
+#include "episervo/sim/random.h"
+#include "episervo/vision/camera.h"
+#include "episervo/vision/epipole_estimator.h"
+#include "episervo/vision/planar_fundamental.h"
+
+namespace ev = episervo::vision;
+namespace eg = episervo::geometry;
+using ev::testing::kAlpha;
+using ev::testing::kDeg;
+
+namespace {
+
+struct Frame {
+  ev::Correspondences matches;                   // absolute pixels
+  std::vector<Eigen::Vector2d> current, target;  // centred pixels
+  ev::PlanarPoints points() const { return {current.data(), target.data(), current.size()}; }
+};
+
+std::vector<Frame> makeFrames(int outlier_percent) {
+  const ev::CameraModel camera = ev::testing::paperCamera();
+  ev::Scene scene;
+  for (const auto& p : ev::testing::defaultSceneLandmarks()) scene.landmarks.push_back({{p[0], p[1], p[2]}, {1, 0, 0}});
+  episervo::sim::Random rng(42, static_cast<std::uint64_t>(outlier_percent));
+  ev::ImagePoints target_image, current_image;
+  ev::projectLandmarks(scene, eg::Pose2{}, camera, target_image);
+  std::vector<Frame> frames(16);
+  for (Frame& f : frames) {
+    eg::Pose2 pose;
+    pose.x = rng.uniform(-3.0, 3.0);
+    pose.z = rng.uniform(-12.0, -2.0);
+    pose.phi = std::atan2(pose.x, -pose.z) + rng.uniform(-10.0, 10.0) * kDeg;
+    ev::projectLandmarks(scene, pose, camera, current_image);
+    ev::matchCorrespondences(current_image, target_image, f.matches);
+    ev::addPixelNoise(f.matches.target, 1.0, rng);
+    ev::corruptCurrentPoints(f.matches, {1.0, outlier_percent / 100.0}, camera, rng);
+    for (std::size_t i = 0; i < f.matches.size(); ++i) {
+      f.current.push_back(camera.toCentred(f.matches.current[i]));
+      f.target.push_back(camera.toCentred(f.matches.target[i]));
+    }
+  }
+  return frames;
+}
+
+double meanPoints(const std::vector<Frame>& frames) {
+  double n = 0.0;
+  for (const Frame& f : frames) n += static_cast<double>(f.current.size());
+  return n / static_cast<double>(frames.size());
+}
+
+void BM_PlanarLinear(benchmark::State& state) {
+  const std::vector<Frame> frames = makeFrames(0);
+  ev::PlanarFundamental model;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ev::fitPlanarLinear(frames[i++ % frames.size()].points(), model));
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = meanPoints(frames);
+}
+BENCHMARK(BM_PlanarLinear)->Unit(benchmark::kMicrosecond);
+
+// The `planar` estimator's fit: linear, then the Sampson refinement (3 reweighted passes, Gauss-Newton).
+void BM_PlanarLinearRefined(benchmark::State& state) {
+  const std::vector<Frame> frames = makeFrames(0);
+  ev::PlanarFundamental model;
+  ev::PlanarWorkspace workspace;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const ev::PlanarPoints points = frames[i++ % frames.size()].points();
+    if (ev::fitPlanarLinear(points, model)) benchmark::DoNotOptimize(ev::refinePlanarSampson(points, model, workspace));
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = meanPoints(frames);
+}
+BENCHMARK(BM_PlanarLinearRefined)->Unit(benchmark::kMicrosecond);
+
+// The `planar_ransac` estimator's fit (threshold 3 px = 3 sigma, cheirality with the true K).
+void BM_PlanarRansac(benchmark::State& state) {
+  const std::vector<Frame> frames = makeFrames(static_cast<int>(state.range(0)));
+  ev::PlanarRansacOptions options;
+  options.threshold_px = 3.0;
+  options.cheirality = {kAlpha, kAlpha};
+  ev::PlanarWorkspace workspace;
+  ev::PlanarFundamental model;
+  std::size_t i = 0;
+  double iterations = 0.0, calls = 0.0;
+  for (auto _ : state) {
+    const ev::PlanarRansacStats stats =
+        ev::ransacPlanar(frames[i++ % frames.size()].points(), options, workspace, model);
+    iterations += stats.iterations;
+    calls += 1.0;
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = meanPoints(frames);
+  state.counters["samples"] = iterations / calls;
+}
+BENCHMARK(BM_PlanarRansac)->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+// The whole estimate (fit, epipoles, residual gate, degeneracy test, branch) per frame.
+void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
+  const std::vector<Frame> frames = makeFrames(static_cast<int>(state.range(0)));
+  const ev::CameraModel camera = ev::testing::paperCamera();
+  ev::EstimatorOptions options;
+  options.method = method;
+  options.ransac_threshold_px = 3.0;
+  ev::EpipoleEstimator estimator(options);
+  ev::EpipoleEstimate estimate;
+  std::size_t i = 0;
+  double accepted = 0.0, calls = 0.0;
+  for (auto _ : state) {
+    accepted += estimator.estimate(frames[i++ % frames.size()].matches, camera, estimate).accepted();
+    calls += 1.0;
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = meanPoints(frames);
+  state.counters["accepted"] = accepted / calls;
+}
+BENCHMARK_CAPTURE(BM_Estimate, Planar, ev::EstimatorMethod::Planar)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, PlanarRansac, ev::EstimatorMethod::PlanarRansac)
+    ->Arg(0)
+    ->Arg(20)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, ev::EstimatorMethod::Fm8Point)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)
+    ->Arg(0)
+    ->Arg(20)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
