@@ -43,7 +43,9 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Estimator>> enumNames(si
           {"fm_ransac", E::FmRansac},
           {"usac_magsac", E::UsacMagsac},
           {"usac_accurate", E::UsacAccurate},
-          {"essential", E::Essential}};
+          {"essential", E::Essential},
+          {"planar", E::Planar},
+          {"planar_ransac", E::PlanarRansac}};
 }
 
 std::vector<std::pair<std::string, sim::EpipolesConfig::Handover>> enumNames(sim::EpipolesConfig::Handover) {
@@ -204,7 +206,7 @@ std::vector<KeyDef> keyTable() {
 
     key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
     key("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator; }, "-", "estimator of estimated epipoles: " + choices<Estimator>()),
-    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
+    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.ransac_threshold_px; }, "px", "inlier threshold of robust estimators (planar_ransac: Sampson distance), ~3 sigma, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
     key("epipoles.degenerate_frames_to_stop", [](auto& s) -> auto& { return s.epipoles.degenerate_frames_to_stop; }, "1", "this many consecutive degenerate frames (no parallax: goal reached) end the servo, law `stop`, >= 1"),
@@ -212,7 +214,7 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.min_parallax_px", [](auto& s) -> auto& { return s.epipoles.min_parallax_px; }, "px", "an estimate is degenerate (refused) when a homography fits within this RMS, >= 0"),
     key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
-    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.refit_threshold_px; }, "px", "robust F estimators (not planar_ransac): re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
     key("epipoles.handover", [](auto& s) -> auto& { return s.epipoles.handover; }, "-", "near-goal hand-over of the measurement: " + choices<Handover>() + " (resection: epipoles from the current camera resected against the scene triangulated from the pair (initial, target); README, Near the goal)"),
     key("epipoles.handover_distance", [](auto& s) -> auto& { return s.epipoles.handover_distance; }, "1", "hand over when the resected distance to the target is below this many initial distances (or the epipolar estimate has no parallax); back above twice it; in (0, 1]"),
     key("epipoles.resection_threshold_px", [](auto& s) -> auto& { return s.epipoles.resection_threshold_px; }, "px", "resection inlier threshold on the reprojection error (3/4 of it: the reconstruction's Sampson distance); ~2-3 x 2 sigma at the goal; > 0"),
