@@ -50,6 +50,24 @@ Residual residual(const Eigen::Vector4d& f, const Eigen::Vector2d& c, const Eige
   return out;
 }
 
+/// Sum of w v v^T over the points, in scalars (the 10 entries of a symmetric 4x4; Eigen temporaries in the
+/// per-point loop cost twice the instructions).
+struct SymmetricSum4 {
+  double m00 = 0, m10 = 0, m20 = 0, m30 = 0, m11 = 0, m21 = 0, m31 = 0, m22 = 0, m32 = 0, m33 = 0;
+  void add(double v0, double v1, double v2, double v3, double w) {
+    const double w0 = w * v0, w1 = w * v1, w2 = w * v2, w3 = w * v3;
+    m00 += w0 * v0, m10 += w1 * v0, m20 += w2 * v0, m30 += w3 * v0;
+    m11 += w1 * v1, m21 += w2 * v1, m31 += w3 * v1;
+    m22 += w2 * v2, m32 += w3 * v2;
+    m33 += w3 * v3;
+  }
+  Eigen::Matrix4d matrix() const {
+    Eigen::Matrix4d M;
+    M << m00, m10, m20, m30, m10, m11, m21, m31, m20, m21, m22, m32, m30, m31, m32, m33;
+    return M;
+  }
+};
+
 /// splitmix64: the sampler's generator (local state, seeded per call).
 struct SplitMix64 {
   std::uint64_t state;
@@ -94,17 +112,18 @@ void sampsonWeights(const PlanarPoints& p, const PlanarFundamental& m, double th
 /// fitPlanarLinear with the normalising scale given.
 bool fitLinearScaled(const PlanarPoints& points, double s, const double* weights, PlanarFundamental& out) {
   if (!(s > 0.0)) return false;
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  SymmetricSum4 sum;
   std::size_t used = 0;
   for (std::size_t i = 0; i < points.size; ++i) {
     const double w = weights ? weights[i] : 1.0;
     if (!(w > 0.0)) continue;
-    const Eigen::Vector4d rho = row(points.current[i], points.target[i], s);
-    M.noalias() += w * rho * rho.transpose();
+    const double uc = s * points.current[i].x(), vc = s * points.current[i].y();
+    const double ut = s * points.target[i].x(), vt = s * points.target[i].y();
+    sum.add(ut * vc, vt * uc, vt, vc, w);
     ++used;
   }
   if (used < 3) return false;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(sum.matrix());
   if (eig.info() != Eigen::Success) return false;
   const Eigen::Vector4d& lambda = eig.eigenvalues();   // increasing
   if (!(lambda(1) > 1e-12 * lambda(3))) return false;  // a null space of dimension >= 2
@@ -231,39 +250,43 @@ double refinePlanarSampson(const PlanarPoints& points, PlanarFundamental& model,
   const int max_iterations = options.gauss_newton_iterations;
   // Cost and normal equations in normalised coordinates (Sampson distances there are s times the pixel ones).
   auto evaluate = [&](const Eigen::Vector4d& f, Eigen::Matrix4d* H, Eigen::Vector4d* grad, std::size_t& used) {
-    double cost = 0.0;
+    const double a = f(0), b = f(1), c = f(2), d = f(3);
+    SymmetricSum4 normal;
+    double cost = 0.0, g0 = 0.0, g1 = 0.0, g2 = 0.0, g3 = 0.0;
     used = 0;
-    H->setZero();
-    grad->setZero();
     for (std::size_t i = 0; i < points.size; ++i) {
       if (mask && !mask[i]) continue;
       const double uc = s * points.current[i].x(), vc = s * points.current[i].y();
       const double ut = s * points.target[i].x(), vt = s * points.target[i].y();
-      const Eigen::Vector4d rho(ut * vc, vt * uc, vt, vc);
-      const double r = rho.dot(f);
-      const double q0 = f(1) * vt, q1 = f(0) * ut + f(3), q2 = f(0) * vc, q3 = f(1) * uc + f(2);
-      const double g2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
-      if (!(g2 > 0.0)) continue;
+      const double rho0 = ut * vc, rho1 = vt * uc;  // rho = (rho0, rho1, vt, vc)
+      const double r = a * rho0 + b * rho1 + c * vt + d * vc;
+      const double q0 = b * vt, q1 = a * ut + d, q2 = a * vc, q3 = b * uc + c;
+      const double gg = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+      if (!(gg > 0.0)) continue;
       ++used;
       // Residual r / g; its derivative J = (rho - k h) / g with k = r / g^2 and h = (dg^2/df) / 2
       // = (q1 u_t + q2 v_c, q0 v_t + q3 u_c, q3, q1): J J^T = v v^T / g^2, (r / g) J = k v, v = rho - k h.
-      const double k = r / g2;
-      const Eigen::Vector4d v = rho - k * Eigen::Vector4d(q1 * ut + q2 * vc, q0 * vt + q3 * uc, q3, q1);
+      const double inverse = 1.0 / gg, k = r * inverse;
+      const double v0 = rho0 - k * (q1 * ut + q2 * vc), v1 = rho1 - k * (q0 * vt + q3 * uc);
+      const double v2 = vt - k * q3, v3 = vc - k * q1;
       cost += r * k;
-      H->noalias() += (v / g2) * v.transpose();
-      *grad += k * v;
+      normal.add(v0, v1, v2, v3, inverse);
+      g0 += k * v0, g1 += k * v1, g2 += k * v2, g3 += k * v3;
     }
+    *H = normal.matrix();
+    *grad << g0, g1, g2, g3;
     return cost;
   };
   Eigen::Vector4d f = toNormalised(model, s);
-  Eigen::Matrix4d H;
+  Eigen::Matrix4d H = Eigen::Matrix4d::Zero();  // (initialised for GCC's -Wmaybe-uninitialized)
   Eigen::Vector4d grad;
   std::size_t used = 0;
   double cost = evaluate(f, &H, &grad, used);
   if (used < 3) return -1.0;
-  // Levenberg-Marquardt: a step is kept only if it lowers the cost; stop when the step is below 1e-9 (f is a
-  // unit vector: the epipoles then move by ~1e-9 relative) or the relative decrease below 1e-7 (the cost is
-  // ~n sigma^2 and rises by 1/2 per standard deviation of a parameter: the step left is < 0.01 sigma).
+  // Levenberg-Marquardt: a step is kept only if it lowers the cost. Stop when the step is below 1e-9 (f is a
+  // unit vector), or when the cost fell by less than 1e-3 / n of itself: the cost is ~n sigma^2 and rises by
+  // ~sigma^2 per standard deviation of the estimate, so the minimum is then within ~0.03 of one (Gauss-Newton
+  // converges linearly here, by a factor 10-100 per step, as the residuals are not zero).
   double lambda = 1e-6;
   for (int it = 0, rejected = 0; it < max_iterations && rejected < 8 && cost > 0.0; ++it) {
     // The cost is homogeneous of degree 0 in f (J f = 0): f f^T fixes the gauge, the step is tangent.
@@ -273,7 +296,7 @@ double refinePlanarSampson(const PlanarPoints& points, PlanarFundamental& model,
     const Eigen::Vector4d step = A.ldlt().solve(-grad);
     if (!(step.norm() > 1e-9)) break;
     const Eigen::Vector4d f_new = (f + step).normalized();
-    Eigen::Matrix4d H_new;
+    Eigen::Matrix4d H_new = Eigen::Matrix4d::Zero();
     Eigen::Vector4d grad_new;
     std::size_t used_new = 0;
     const double cost_new = f_new.allFinite() ? evaluate(f_new, &H_new, &grad_new, used_new) : kInf;
@@ -290,10 +313,10 @@ double refinePlanarSampson(const PlanarPoints& points, PlanarFundamental& model,
     used = used_new;
     lambda = std::max(lambda * 0.1, 1e-12);
     rejected = 0;
-    if (decrease < 1e-7) break;
+    if (decrease * static_cast<double>(used) < 1e-3) break;
   }
   model.f = fromNormalised(f, s).f;
-  return rmsSampson(points, model, mask);
+  return std::sqrt(cost / static_cast<double>(used)) / s;  // Sampson distances are s times those in pixels
 }
 
 Eigen::Matrix3d PlanarMotion::R() const {

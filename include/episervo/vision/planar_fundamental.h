@@ -114,7 +114,7 @@ struct PlanarRefineOptions {
 /// from \p model: first `reweighted_passes` least-squares fits weighted by 1 / |grad r_i|^2 of the previous
 /// model (iteratively reweighted: a linear fit's algebraic residual over-weights the points far from the
 /// epipoles), then Gauss-Newton (Levenberg-Marquardt damped, f on the unit sphere; every step decreases
-/// the cost), until the relative decrease is below 1e-7 or the step below 1e-9.
+/// the cost), until the cost falls by less than 1e-3 / n of itself (n points) or the step is below 1e-9.
 /// \returns the final RMS Sampson distance [px] of the masked points (-1 if fewer than 3 usable).
 double refinePlanarSampson(const PlanarPoints& points, PlanarFundamental& model, PlanarWorkspace& workspace,
                            const std::uint8_t* mask = nullptr, const PlanarRefineOptions& options = {});
