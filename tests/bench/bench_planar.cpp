@@ -114,7 +114,7 @@ void BM_PlanarRansac(benchmark::State& state) {
 BENCHMARK(BM_PlanarRansac)->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 // The whole estimate (fit, epipoles, residual gate, degeneracy test, branch) per frame.
-void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
+void BM_Estimate(benchmark::State& state, const char* method) {
   const std::vector<Frame> frames = makeFrames(static_cast<int>(state.range(0)));
   const ev::CameraModel camera = ev::testing::paperCamera();
   ev::EstimatorOptions options;
@@ -132,16 +132,10 @@ void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
   state.counters["points"] = meanPoints(frames);
   state.counters["accepted"] = accepted / calls;
 }
-BENCHMARK_CAPTURE(BM_Estimate, Planar, ev::EstimatorMethod::Planar)->Arg(0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, PlanarRansac, ev::EstimatorMethod::PlanarRansac)
-    ->Arg(0)
-    ->Arg(20)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, ev::EstimatorMethod::Fm8Point)->Arg(0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)
-    ->Arg(0)
-    ->Arg(20)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Planar, "planar")->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, PlanarRansac, "planar_ransac")->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, "fm_8point")->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, "usac_accurate")->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

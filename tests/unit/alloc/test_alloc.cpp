@@ -43,6 +43,7 @@
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
 #include "episervo/vision/camera.h"
+#include "episervo/vision/epipole_estimator.h"
 #include "episervo/vision/planar_fundamental.h"
 
 #if !EPISERVO_ALLOC_HOOKS
@@ -508,7 +509,8 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
 
 // The planar-motion solvers (vision/planar_fundamental.h) on a frame of 120 correspondences (sigma = 1 px,
 // 20 % outliers): once their workspace holds the points, the linear fit, the Sampson refinement, the
-// relative pose and RANSAC allocate nothing.
+// relative pose and RANSAC allocate nothing; nor does EpipoleEstimator::estimate with `planar` or
+// `planar_ransac`.
 TEST(Allocations, PlanarSolversAllocateNothingAfterWarmUp) {
   namespace ev = episervo::vision;
   const ev::CameraModel camera(600.0, 600.0, 640, 480);
@@ -553,4 +555,21 @@ TEST(Allocations, PlanarSolversAllocateNothingAfterWarmUp) {
   }
   EXPECT_TRUE(std::isfinite(sink));
   EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
+
+  // The whole estimate (the pipeline: the planar model, the residual gate, the degeneracy test and the
+  // branch with the default fast decisions), after one warm-up call.
+  for (const char* method : {"planar", "planar_ransac"}) {
+    ev::EstimatorOptions o;
+    o.method = method;
+    o.ransac_threshold_px = 3.0;
+    ev::EpipoleEstimator estimator(o);
+    ev::EpipoleEstimate estimate;
+    estimator.estimate(matches, camera, estimate);
+    {
+      Counting counting;
+      for (int i = 0; i < 20; ++i) sink += static_cast<double>(estimator.estimate(matches, camera, estimate).inliers);
+      counted = counting.counters();
+    }
+    EXPECT_EQ(counted.total(), 0) << method << "\n" << firstAllocationStack();
+  }
 }

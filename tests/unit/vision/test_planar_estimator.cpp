@@ -15,14 +15,13 @@
 
 namespace ev = episervo::vision;
 namespace eg = episervo::geometry;
-using ev::EstimatorMethod;
 using namespace ev::testing;
 
 namespace {
 
 const double kDistances[] = {1.0, 2.0, 4.0, 6.0, 10.0};  // [m] from the target
 
-ev::EstimatorOptions optionsFor(EstimatorMethod method, double threshold_px = 1.0) {
+ev::EstimatorOptions optionsFor(const std::string& method, double threshold_px = 1.0) {
   ev::EstimatorOptions o;
   o.method = method;
   o.ransac_threshold_px = threshold_px;
@@ -53,7 +52,7 @@ std::string row(const char* name, const Quantiles& q, const BearingErrors& b) {
 // parallax the degeneracy test can see (none here).
 TEST(PlanarEstimator, NoiseFreeMatchesAnalyticEpipoles) {
   const ev::CameraModel camera = paperCamera();
-  for (EstimatorMethod method : {EstimatorMethod::Planar, EstimatorMethod::PlanarRansac}) {
+  for (const std::string method : {"planar", "planar_ransac"}) {
     for (bool refine : {true, false}) {
       ev::EstimatorOptions options = optionsFor(method);
       options.refine = refine;
@@ -65,7 +64,7 @@ TEST(PlanarEstimator, NoiseFreeMatchesAnalyticEpipoles) {
           makeCorrespondences(roomScene(), pose, camera, m);
           ev::EpipoleEstimate e;
           const ev::EstimatorStats s = estimator.estimate(m, camera, e);
-          ASSERT_TRUE(s.accepted()) << ev::toString(method) << " d " << d << ": " << s.refusalReason();
+          ASSERT_TRUE(s.accepted()) << method << " d " << d << ": " << s.refusalReason();
           EXPECT_EQ(s.inliers, m.size());
           EXPECT_LT(s.sampson_rms_px, 1e-9);
           const eg::Epipoles a = eg::analyticEpipoles(pose, kAlpha);
@@ -76,8 +75,8 @@ TEST(PlanarEstimator, NoiseFreeMatchesAnalyticEpipoles) {
           EXPECT_EQ(e.branch.target_in_front, truth.target_in_front);
         }
       }
-      EXPECT_LT(worst, 1e-6) << ev::toString(method) << " refine " << refine;
-      RecordProperty(std::string("worst_px_") + ev::toString(method) + (refine ? "" : "_unrefined"), formatted(worst));
+      EXPECT_LT(worst, 1e-6) << method << " refine " << refine;
+      RecordProperty(std::string("worst_px_") + method + (refine ? "" : "_unrefined"), formatted(worst));
     }
   }
 }
@@ -94,10 +93,10 @@ TEST(PlanarEstimator, SmallerErrorThanTheEightPointUnderNoise) {
   for (double sigma : {0.5, 1.0, 2.0}) {
     for (double d : kDistances) {
       std::vector<ev::EpipoleEstimator> estimators;
-      estimators.emplace_back(optionsFor(EstimatorMethod::Planar));
-      estimators.emplace_back(optionsFor(EstimatorMethod::Fm8Point));
-      estimators.emplace_back(optionsFor(EstimatorMethod::UsacAccurate, 3.0 * sigma));
-      ev::EstimatorOptions linear = optionsFor(EstimatorMethod::Planar);
+      estimators.emplace_back(optionsFor("planar"));
+      estimators.emplace_back(optionsFor("fm_8point"));
+      estimators.emplace_back(optionsFor("usac_accurate", 3.0 * sigma));
+      ev::EstimatorOptions linear = optionsFor("planar");
       linear.refine = false;
       estimators.emplace_back(linear);
       const std::vector<BearingErrors> r = roomTrials(d, sigma, 0.0, 100, estimators, 7);
@@ -133,12 +132,12 @@ TEST(PlanarEstimator, SmallerErrorThanTheEightPointUnderNoise) {
 TEST(PlanarEstimator, RobustVariantWithTwentyPercentOutliers) {
   for (double d : kDistances) {
     std::vector<ev::EpipoleEstimator> estimators;
-    estimators.emplace_back(optionsFor(EstimatorMethod::PlanarRansac, 3.0));
-    estimators.emplace_back(optionsFor(EstimatorMethod::UsacAccurate, 2.0));
-    ev::EstimatorOptions refit = optionsFor(EstimatorMethod::UsacAccurate, 2.0);
+    estimators.emplace_back(optionsFor("planar_ransac", 3.0));
+    estimators.emplace_back(optionsFor("usac_accurate", 2.0));
+    ev::EstimatorOptions refit = optionsFor("usac_accurate", 2.0);
     refit.refit_threshold_px = 3.0;
     estimators.emplace_back(refit);
-    estimators.emplace_back(optionsFor(EstimatorMethod::Planar));  // sees the true inliers only
+    estimators.emplace_back(optionsFor("planar"));  // sees the true inliers only
     const std::vector<BearingErrors> r = roomTrials(d, 1.0, 0.2, 100, estimators, 11, /*oracle=*/3);
     const Quantiles robust = quantiles(r[0]), usac = quantiles(r[1]), usac_refit = quantiles(r[2]),
                     oracle = quantiles(r[3]);
@@ -169,7 +168,7 @@ TEST(PlanarEstimator, WrongBelievedFocalLength) {
   const ev::CameraModel believed = paperCamera();
   for (double alpha : {400.0, 800.0}) {
     const ev::CameraModel camera(alpha, alpha, kWidth, kHeight);
-    for (EstimatorMethod method : {EstimatorMethod::Planar, EstimatorMethod::PlanarRansac}) {
+    for (const std::string method : {"planar", "planar_ransac"}) {
       ev::EpipoleEstimator estimator(optionsFor(method));
       for (double d : kDistances) {
         for (const eg::Pose2& pose : fig2PosesAt(d)) {
@@ -178,10 +177,9 @@ TEST(PlanarEstimator, WrongBelievedFocalLength) {
           ev::EpipoleEstimate with_true_k, with_believed_k;
           estimator.estimate(m, camera, with_true_k);
           const ev::EstimatorStats s = estimator.estimate(m, believed, with_believed_k);
-          ASSERT_TRUE(s.accepted()) << ev::toString(method) << " alpha " << alpha << " d " << d << ": "
-                                    << s.refusalReason();
+          ASSERT_TRUE(s.accepted()) << method << " alpha " << alpha << " d " << d << ": " << s.refusalReason();
           EXPECT_EQ(s.inliers, m.size());
-          if (method == EstimatorMethod::Planar) {
+          if (method == "planar") {
             EXPECT_EQ(with_true_k.F, with_believed_k.F);
           }
           const eg::Epipoles a = eg::analyticEpipoles(pose, alpha);
