@@ -3,7 +3,7 @@
 # OpenCV is used only inside the methods' files (estimators/: fm_8point, fm_ransac, usac,
 # essential, opencv_glue) and the reference decisions (decisions_opencv.cpp). The planar-motion F
 # (planar_fundamental.cpp, estimators/planar.cpp) uses Eigen only.
-target_sources(episervo_core PRIVATE
+target_sources(episervo_vision PRIVATE
   camera.cpp
   epipole_estimator.cpp
   two_view.cpp
@@ -18,3 +18,6 @@ target_sources(episervo_core PRIVATE
   estimators/planar.cpp
   planar_fundamental.cpp
   estimators/opencv_glue.cpp)
+# The estimator's internal headers (two_view.h, decisions.h, estimators/*.h) by their bare names: the layer
+# check (src/scripts/check-layers.py) refuses quoted includes that reach into another folder.
+target_include_directories(episervo_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/estimators)

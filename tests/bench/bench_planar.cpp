@@ -15,7 +15,7 @@
 #include "../unit/vision/scene_landmarks.h"
 #include "../unit/vision/vision_fixtures.h"
 #include "episervo/geometry/epipoles.h"
-#include "episervo/sim/random.h"
+#include "episervo/common/random.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
 #include "episervo/vision/planar_fundamental.h"
@@ -37,7 +37,7 @@ std::vector<Frame> makeFrames(int outlier_percent) {
   const ev::CameraModel camera = ev::testing::paperCamera();
   ev::Scene scene;
   for (const auto& p : ev::testing::defaultSceneLandmarks()) scene.landmarks.push_back({{p[0], p[1], p[2]}, {1, 0, 0}});
-  episervo::sim::Random rng(42, static_cast<std::uint64_t>(outlier_percent));
+  episervo::common::Random rng(42, static_cast<std::uint64_t>(outlier_percent));
   ev::ImagePoints target_image, current_image;
   ev::projectLandmarks(scene, eg::Pose2{}, camera, target_image);
   std::vector<Frame> frames(16);

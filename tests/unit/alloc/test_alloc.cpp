@@ -1,4 +1,4 @@
-// No allocation in the inner loop (DESIGN.md; README: "computeControlLaw allocates nothing").
+// No allocation in the inner loop (README "Performance" and "Using the task": "computeControlLaw allocates nothing").
 //
 // This binary replaces the global operator new / new[] / delete (every overload, aligned and
 // nothrow included) and interposes malloc, calloc, realloc and the aligned C allocators (glibc:
@@ -514,7 +514,7 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
 TEST(Allocations, PlanarSolversAllocateNothingAfterWarmUp) {
   namespace ev = episervo::vision;
   const ev::CameraModel camera(600.0, 600.0, 640, 480);
-  es::Random rng(5, 0);
+  episervo::common::Random rng(5, 0);
   ev::Scene scene;
   for (int i = 0; i < 160; ++i)
     scene.landmarks.push_back({{rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 0.5), rng.uniform(2.0, 14.0)}, {1, 0, 0}});

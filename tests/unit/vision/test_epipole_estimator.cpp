@@ -18,7 +18,7 @@
 
 namespace ev = episervo::vision;
 namespace eg = episervo::geometry;
-using episervo::sim::Random;
+using episervo::common::Random;
 using namespace episervo::vision::testing;
 
 namespace {
