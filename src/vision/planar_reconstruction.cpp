@@ -10,7 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "episervo/sim/random.h"
+#include "episervo/common/random.h"
 
 namespace episervo {
 namespace vision {
@@ -206,7 +206,7 @@ ReconstructionStats reconstructPlanar(const Correspondences& pair, const CameraM
   };
 
   // 1. RANSAC on 3-point linear fits (4 unknowns up to scale), best by inlier count then RMS.
-  sim::Random rng(options.seed, 7);
+  common::Random rng(options.seed, 7);
   std::vector<std::size_t> best, in, sample(3);
   double best_rms = std::numeric_limits<double>::infinity();
   Eigen::Vector4d best_e = Eigen::Vector4d::Zero();
@@ -542,7 +542,7 @@ bool PlanarResection::linearGuess(const CameraModel& camera, double threshold_px
         in.push_back(k);
     }
   };
-  sim::Random rng(0, 11);
+  common::Random rng(0, 11);
   std::vector<std::size_t> sample(2), in, best;
   Eigen::Vector3d candidate, found = pose;
   for (int it = 0; it < 100; ++it) {

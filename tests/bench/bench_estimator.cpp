@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "episervo/geometry/epipoles.h"
-#include "episervo/sim/random.h"
+#include "episervo/common/random.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
 
@@ -34,7 +34,7 @@ struct Frame {
 /// 16 frames of exactly n correspondences each.
 std::vector<Frame> makeFrames(std::size_t n, std::uint64_t seed) {
   const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
-  episervo::sim::Random rng(seed, n);
+  episervo::common::Random rng(seed, n);
   std::vector<Frame> frames(16);
   for (Frame& f : frames) {
     f.pose.x = rng.uniform(-6.0, 6.0);
@@ -56,7 +56,7 @@ std::vector<Frame> makeFrames(std::size_t n, std::uint64_t seed) {
   return frames;
 }
 
-void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
+void BM_Estimate(benchmark::State& state, const std::string& method) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const std::vector<Frame> frames = makeFrames(n, 42);
   const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
@@ -93,18 +93,18 @@ void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, ev::EstimatorMethod::Fm8Point)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, FmRansac, ev::EstimatorMethod::FmRansac)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, UsacMagsac, ev::EstimatorMethod::UsacMagsac)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, Essential, ev::EstimatorMethod::Essential)->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, "fm_8point")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, FmRansac, "fm_ransac")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacMagsac, "usac_magsac")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, "usac_accurate")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Essential, "essential")->Arg(20)->Arg(60)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 // Projection of a scene of n landmarks into the current camera (ViSP vpPoint per landmark,
 // visibility tests) and matching with the target points: the image side of one camera frame.
 void BM_ProjectAndMatch(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const ev::CameraModel camera(kAlpha, kAlpha, 640, 480);
-  episervo::sim::Random rng(7, n);
+  episervo::common::Random rng(7, n);
   ev::Scene scene;
   for (std::size_t i = 0; i < n; ++i)
     scene.landmarks.push_back({{rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 0.5), rng.uniform(2.0, 14.0)}, {1, 0, 0}});

@@ -15,7 +15,7 @@
 #include "../unit/vision/scene_landmarks.h"
 #include "../unit/vision/vision_fixtures.h"
 #include "episervo/geometry/epipoles.h"
-#include "episervo/sim/random.h"
+#include "episervo/common/random.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
 #include "episervo/vision/planar_fundamental.h"
@@ -37,7 +37,7 @@ std::vector<Frame> makeFrames(int outlier_percent) {
   const ev::CameraModel camera = ev::testing::paperCamera();
   ev::Scene scene;
   for (const auto& p : ev::testing::defaultSceneLandmarks()) scene.landmarks.push_back({{p[0], p[1], p[2]}, {1, 0, 0}});
-  episervo::sim::Random rng(42, static_cast<std::uint64_t>(outlier_percent));
+  episervo::common::Random rng(42, static_cast<std::uint64_t>(outlier_percent));
   ev::ImagePoints target_image, current_image;
   ev::projectLandmarks(scene, eg::Pose2{}, camera, target_image);
   std::vector<Frame> frames(16);
@@ -114,7 +114,7 @@ void BM_PlanarRansac(benchmark::State& state) {
 BENCHMARK(BM_PlanarRansac)->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 // The whole estimate (fit, epipoles, residual gate, degeneracy test, branch) per frame.
-void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
+void BM_Estimate(benchmark::State& state, const char* method) {
   const std::vector<Frame> frames = makeFrames(static_cast<int>(state.range(0)));
   const ev::CameraModel camera = ev::testing::paperCamera();
   ev::EstimatorOptions options;
@@ -132,16 +132,10 @@ void BM_Estimate(benchmark::State& state, ev::EstimatorMethod method) {
   state.counters["points"] = meanPoints(frames);
   state.counters["accepted"] = accepted / calls;
 }
-BENCHMARK_CAPTURE(BM_Estimate, Planar, ev::EstimatorMethod::Planar)->Arg(0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, PlanarRansac, ev::EstimatorMethod::PlanarRansac)
-    ->Arg(0)
-    ->Arg(20)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, ev::EstimatorMethod::Fm8Point)->Arg(0)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, ev::EstimatorMethod::UsacAccurate)
-    ->Arg(0)
-    ->Arg(20)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Planar, "planar")->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, PlanarRansac, "planar_ransac")->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, "fm_8point")->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, "usac_accurate")->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -27,7 +27,7 @@ struct Rig {
   double d0 = std::hypot(-4.0, -14.0);
 
   Rig() {
-    episervo::sim::Random rng(11, 0);
+    episervo::common::Random rng(11, 0);
     scene = ev::testing::randomScene(80, rng);
     config.handover = sim::EpipolesConfig::Handover::Resection;
     config.handover_distance = 0.2;
@@ -131,7 +131,7 @@ TEST(ResectionHandover, SwitchingConditionWithHysteresis) {
   ASSERT_TRUE(h.update(rig.frame(rig.at(0.1)), true, false));
   const eg::Pose2 last = h.record().pose;
   ev::Correspondences garbage = rig.frame(rig.at(0.09));
-  episervo::sim::Random rng(3, 0);
+  episervo::common::Random rng(3, 0);
   for (auto& p : garbage.current) p = {rng.uniform(0, 640), rng.uniform(0, 480)};
   EXPECT_FALSE(h.update(garbage, false, true));
   EXPECT_FALSE(h.record().valid);

@@ -100,7 +100,7 @@ inline std::vector<BearingErrors> roomTrials(double d, double sigma_px, double o
   const std::vector<geometry::Pose2>& poses = fig2PosesAt(d);
   std::vector<BearingErrors> out(estimators.size());
   if (poses.empty()) return out;
-  sim::Random rng(seed, static_cast<std::uint64_t>(std::lround(100.0 * d)));
+  common::Random rng(seed, static_cast<std::uint64_t>(std::lround(100.0 * d)));
   Correspondences clean, m, inliers_only;
   EpipoleEstimate e;
   for (int k = 0; k < trials; ++k) {
