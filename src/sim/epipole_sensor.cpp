@@ -10,19 +10,6 @@ namespace episervo {
 namespace sim {
 
 namespace {
-const char* methodOf(EpipolesConfig::Estimator e) {
-  switch (e) {
-    case EpipolesConfig::Estimator::Fm8Point: return "fm_8point";
-    case EpipolesConfig::Estimator::FmRansac: return "fm_ransac";
-    case EpipolesConfig::Estimator::UsacMagsac: return "usac_magsac";
-    case EpipolesConfig::Estimator::UsacAccurate: return "usac_accurate";
-    case EpipolesConfig::Estimator::Essential: return "essential";
-    case EpipolesConfig::Estimator::Planar: return "planar";
-    case EpipolesConfig::Estimator::PlanarRansac: return "planar_ransac";
-  }
-  return "fm_8point";
-}
-
 /// The estimator's statistics as recorded in the log.
 void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
   rec.frame = true;
@@ -37,37 +24,23 @@ void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
 }
 }  // namespace
 
-vision::EstimatorOptions estimatorOptions(const EpipolesConfig& c) {
-  vision::EstimatorOptions o;
-  o.method = methodOf(c.estimator);
-  o.ransac_threshold_px = c.ransac_threshold_px;
-  o.confidence = c.confidence;
-  o.min_points = c.min_points;
-  o.min_parallax_ratio = c.min_parallax_ratio;
-  o.min_parallax_px = c.min_parallax_px;
-  o.refit_threshold_px = c.refit_threshold_px;
-  o.max_sampson_rms_px = c.max_sampson_rms_px;
-  return o;
-}
-
 EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
     : scene_(scene),
       true_camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-      believed_camera_(sc.controller.focal_mm / sc.camera.pixel_mm, sc.controller.focal_mm / sc.camera.pixel_mm,
-                       sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-      estimator_(estimatorOptions(sc.epipoles)),
-      noise_{sc.camera.noise_px, sc.camera.outlier_ratio},
+      believed_camera_(sc.believedAlphaX(), sc.believedAlphaX(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+      estimator_(sc.epipoles.estimator),
+      noise_(sc.camera.noise),
       rotation_tolerance_(sc.epipoles.rotation_tolerance),
       rng_current_(sc.sim.seed, 1),
-      third_view_(sc.controller.depth_correction),
-      estimator_initial_(estimatorOptions(sc.epipoles)) {
+      third_view_(sc.controller.smc.depth_correction),
+      estimator_initial_(sc.epipoles.estimator) {
   if (sc.epipoles.handover == EpipolesConfig::Handover::Resection)
     handover_ = std::make_unique<ResectionHandover>(sc.epipoles, believed_camera_, sc.sim.seed, third_view_);
   vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
-  if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.min_points))
+  if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.estimator.min_points))
     throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +
                                    " landmarks; estimated epipoles need at least " +
-                                   std::to_string(std::max(8, sc.epipoles.min_points)));
+                                   std::to_string(std::max(8, sc.epipoles.estimator.min_points)));
   common::Random rng_target(sc.sim.seed, 2);
   vision::addPixelNoise(target_.pixels, noise_.sigma_px, rng_target);
   const std::size_t n = scene.landmarks.size();

@@ -15,11 +15,11 @@ ResectionHandover::ResectionHandover(const EpipolesConfig& config, const vision:
   // resected point near the goal carries the current and the target noise, sqrt(2) sigma per coordinate (a 2-D norm of
   // RMS 2 sigma): 3/4 of the resection's threshold is the same number of sigmas.
   reconstruction_options_.threshold_px = 0.75 * config.resection_threshold_px;
-  reconstruction_options_.min_points = config.min_points;
+  reconstruction_options_.min_points = config.estimator.min_points;
   reconstruction_options_.seed = seed;
   resection_options_.threshold_px = config.resection_threshold_px;
   resection_options_.max_rms_px = config.resection_max_rms_px;
-  resection_options_.min_points = config.min_points;
+  resection_options_.min_points = config.estimator.min_points;
 }
 
 const vision::ReconstructionStats& ResectionHandover::initialize(const vision::Correspondences& frame0) {

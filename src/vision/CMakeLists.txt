@@ -7,6 +7,7 @@
 target_sources(episervo_vision PRIVATE
   camera.cpp
   epipole_estimator.cpp
+  estimator_options.cpp
   two_view.cpp
   decisions.cpp
   decisions_opencv.cpp

@@ -27,9 +27,9 @@ namespace {
 
 const std::string kSource = EPISERVO_SOURCE_DIR;
 
-/// The estimator options of the sensor (sim/epipole_sensor.h), with the given decisions.
+/// The estimator options of the sensor (the scenario's `epipoles.estimator`), with the given decisions.
 ev::EstimatorOptions optionsOf(const es::EpipolesConfig& c, ev::Decisions decisions) {
-  ev::EstimatorOptions o = es::estimatorOptions(c);
+  ev::EstimatorOptions o = c.estimator;
   o.decisions = decisions;
   return o;
 }
