@@ -1,14 +1,13 @@
 #include "episervo/vision/planar_reconstruction.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 #include "episervo/common/random.h"
 #include "episervo/vision/planar_fundamental.h"
@@ -23,10 +22,8 @@ namespace {
 }
 
 /// Normalised image coordinates K^-1 x of an absolute pixel.
-Eigen::Vector3d normalised(const Eigen::Vector2d &px,
-                           const CameraModel &camera) {
-  return {(px.x() - camera.u0()) / camera.alphaX(),
-          (px.y() - camera.v0()) / camera.alphaY(), 1.0};
+Eigen::Vector3d normalised(const Eigen::Vector2d &px, const CameraModel &camera) {
+  return {(px.x() - camera.u0()) / camera.alphaX(), (px.y() - camera.v0()) / camera.alphaY(), 1.0};
 }
 
 /// Columns of the camera frame in the world for a planar pose: x_c = (cos, 0,
@@ -43,33 +40,27 @@ Eigen::Matrix3d rotationWorldFromCamera(double phi) {
 /// s_1 R0 n_1 (initial camera), then Gauss-Newton on the reprojection error in
 /// both views (normalised coordinates). Returns false when a depth is not
 /// positive. \p angle: the angle between the rays [rad].
-bool triangulate(const Eigen::Vector3d &C0, const Eigen::Matrix3d &R0,
-                 const Eigen::Vector3d &n1, const Eigen::Vector3d &nt,
-                 Eigen::Vector3d &X, double &angle) {
+bool triangulate(const Eigen::Vector3d &C0, const Eigen::Matrix3d &R0, const Eigen::Vector3d &n1,
+                 const Eigen::Vector3d &nt, Eigen::Vector3d &X, double &angle) {
   const Eigen::Vector3d d1 = R0 * n1, dt = nt;
-  angle =
-      std::acos(std::clamp(d1.normalized().dot(dt.normalized()), -1.0, 1.0));
+  angle = std::acos(std::clamp(d1.normalized().dot(dt.normalized()), -1.0, 1.0));
   // min |s_t dt - C0 - s_1 d1|^2
   Eigen::Matrix2d A;
   A << dt.dot(dt), -dt.dot(d1), -dt.dot(d1), d1.dot(d1);
   const Eigen::Vector2d b(dt.dot(C0), -d1.dot(C0));
   const double det = A.determinant();
-  if (!(std::fabs(det) > 1e-15))
-    return false;
+  if (!(std::fabs(det) > 1e-15)) return false;
   const Eigen::Vector2d s = A.inverse() * b;
-  if (!(s(0) > 0.0 && s(1) > 0.0))
-    return false;
+  if (!(s(0) > 0.0 && s(1) > 0.0)) return false;
   X = 0.5 * (s(0) * dt + C0 + s(1) * d1);
   // Gauss-Newton on the 4 normalised reprojection residuals.
   const Eigen::Matrix3d R0t = R0.transpose();
   for (int it = 0; it < 5; ++it) {
     const Eigen::Vector3d Xt = X, X1 = R0t * (X - C0);
-    if (!(Xt.z() > 0.0 && X1.z() > 0.0))
-      return false;
+    if (!(Xt.z() > 0.0 && X1.z() > 0.0)) return false;
     Eigen::Matrix<double, 4, 3> J;
     Eigen::Vector4d r;
-    r << Xt.x() / Xt.z() - nt.x(), Xt.y() / Xt.z() - nt.y(),
-        X1.x() / X1.z() - n1.x(), X1.y() / X1.z() - n1.y();
+    r << Xt.x() / Xt.z() - nt.x(), Xt.y() / Xt.z() - nt.y(), X1.x() / X1.z() - n1.x(), X1.y() / X1.z() - n1.y();
     const double it2 = 1.0 / (Xt.z() * Xt.z()), i12 = 1.0 / (X1.z() * X1.z());
     J.row(0) << 1.0 / Xt.z(), 0.0, -Xt.x() * it2;
     J.row(1) << 0.0, 1.0 / Xt.z(), -Xt.y() * it2;
@@ -78,92 +69,71 @@ bool triangulate(const Eigen::Vector3d &C0, const Eigen::Matrix3d &R0,
     J.bottomRows<2>() = P * R0t;
     const Eigen::Matrix3d JtJ = J.transpose() * J;
     const Eigen::Vector3d step = JtJ.ldlt().solve(J.transpose() * r);
-    if (!step.allFinite())
-      return false;
+    if (!step.allFinite()) return false;
     X -= step;
-    if (step.norm() < 1e-12 * X.norm())
-      break;
+    if (step.norm() < 1e-12 * X.norm()) break;
   }
   const Eigen::Vector3d X1 = R0t * (X - C0);
   return X.z() > 0.0 && X1.z() > 0.0 && X.allFinite();
 }
 
-} // namespace
+}  // namespace
 
 void ReconstructionOptions::validate() const {
   if (!(threshold_px > 0.0) || !std::isfinite(threshold_px))
     fail("ReconstructionOptions", "threshold_px", "must be > 0");
-  if (ransac_iterations <= 0)
-    fail("ReconstructionOptions", "ransac_iterations", "must be > 0");
-  if (!(min_triangulation_angle_rad >= 0.0) ||
-      !std::isfinite(min_triangulation_angle_rad))
-    fail("ReconstructionOptions", "min_triangulation_angle_rad",
-         "must be >= 0");
+  if (ransac_iterations <= 0) fail("ReconstructionOptions", "ransac_iterations", "must be > 0");
+  if (!(min_triangulation_angle_rad >= 0.0) || !std::isfinite(min_triangulation_angle_rad))
+    fail("ReconstructionOptions", "min_triangulation_angle_rad", "must be >= 0");
 }
 
 const char *ReconstructionStats::refusalReason() const {
-  if (too_few_points)
-    return "too_few_points";
-  if (degenerate)
-    return "degenerate";
+  if (too_few_points) return "too_few_points";
+  if (degenerate) return "degenerate";
   return "";
 }
 
 void ResectionOptions::validate() const {
-  if (!(threshold_px > 0.0) || !std::isfinite(threshold_px))
-    fail("ResectionOptions", "threshold_px", "must be > 0");
-  if (!(max_rms_px > 0.0) || !std::isfinite(max_rms_px))
-    fail("ResectionOptions", "max_rms_px", "must be > 0");
+  if (!(threshold_px > 0.0) || !std::isfinite(threshold_px)) fail("ResectionOptions", "threshold_px", "must be > 0");
+  if (!(max_rms_px > 0.0) || !std::isfinite(max_rms_px)) fail("ResectionOptions", "max_rms_px", "must be > 0");
   if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0))
     fail("ResectionOptions", "min_inlier_fraction", "must be in [0, 1]");
-  if (max_iterations <= 0)
-    fail("ResectionOptions", "max_iterations", "must be > 0");
+  if (max_iterations <= 0) fail("ResectionOptions", "max_iterations", "must be > 0");
 }
 
 const char *ResectionStats::refusalReason() const {
-  if (too_few_points)
-    return "too_few_points";
-  if (not_converged)
-    return "not_converged";
-  if (high_residual)
-    return "high_residual";
+  if (too_few_points) return "too_few_points";
+  if (not_converged) return "not_converged";
+  if (high_residual) return "high_residual";
   return "";
 }
 
-bool projectPlanar(const geometry::Pose2 &pose, const Eigen::Vector3d &X,
-                   const CameraModel &camera, Eigen::Vector2d &pixel) {
+bool projectPlanar(const geometry::Pose2 &pose, const Eigen::Vector3d &X, const CameraModel &camera,
+                   Eigen::Vector2d &pixel) {
   const double c = std::cos(pose.phi), s = std::sin(pose.phi);
   const double dx = X.x() - pose.x, dz = X.z() - pose.z;
   const double xc = dx * c + dz * s, zc = -dx * s + dz * c;
-  if (!(zc > 0.0))
-    return false;
-  pixel = {camera.u0() + camera.alphaX() * xc / zc,
-           camera.v0() + camera.alphaY() * X.y() / zc};
+  if (!(zc > 0.0)) return false;
+  pixel = {camera.u0() + camera.alphaX() * xc / zc, camera.v0() + camera.alphaY() * X.y() / zc};
   return true;
 }
 
-ReconstructionStats reconstructPlanar(const Correspondences &pair,
-                                      const CameraModel &camera,
-                                      const ReconstructionOptions &options,
-                                      Reconstruction &out) {
+ReconstructionStats reconstructPlanar(const Correspondences &pair, const CameraModel &camera,
+                                      const ReconstructionOptions &options, Reconstruction &out) {
   options.validate();
-  if (pair.current.size() != pair.ids.size() ||
-      pair.target.size() != pair.ids.size())
-    throw std::invalid_argument(
-        "reconstructPlanar: correspondences of unequal sizes");
+  if (pair.current.size() != pair.ids.size() || pair.target.size() != pair.ids.size())
+    throw std::invalid_argument("reconstructPlanar: correspondences of unequal sizes");
   ReconstructionStats st;
   st.points_given = pair.size();
   out = Reconstruction{};
-  const std::size_t min_points =
-      static_cast<std::size_t>(std::max(8, options.min_points));
+  const std::size_t min_points = static_cast<std::size_t>(std::max(8, options.min_points));
 
   // Usable pairs: centred pixels for the planar F
   // (vision/planar_fundamental.h), normalised rays for the triangulation.
   std::vector<std::size_t> index;
   std::vector<Eigen::Vector2d> c1, ct;
   for (std::size_t i = 0; i < pair.size(); ++i) {
-    if (!pair.current[i].allFinite() || !pair.target[i].allFinite())
-      continue;
+    if (!pair.current[i].allFinite() || !pair.target[i].allFinite()) continue;
     index.push_back(i);
     c1.push_back(camera.toCentred(pair.current[i]));
     ct.push_back(camera.toCentred(pair.target[i]));
@@ -196,8 +166,7 @@ ReconstructionStats reconstructPlanar(const Correspondences &pair,
   const geometry::Pose2 target{};
   std::vector<std::uint8_t> kept(points.size, 0);
   for (int round = 0; round < 2; ++round) {
-    if (static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1)) <
-        min_points) {
+    if (static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1)) < min_points) {
       st.too_few_points = true;
       return st;
     }
@@ -225,57 +194,44 @@ ReconstructionStats reconstructPlanar(const Correspondences &pair,
     bool dropped = false;
     for (std::size_t k = 0; k < points.size; ++k) {
       kept[k] = 0;
-      if (!mask[k])
-        continue;
+      if (!mask[k]) continue;
       const std::size_t i = index[k];
       Eigen::Vector3d X;
       double angle = 0.0;
       Eigen::Vector2d p1, pt;
       const bool good =
-          triangulate(C0, R0, normalised(pair.current[i], camera),
-                      normalised(pair.target[i], camera), X, angle) &&
-          projectPlanar(out.initial, X, camera, p1) &&
-          projectPlanar(target, X, camera, pt) &&
-          std::max((p1 - pair.current[i]).norm(),
-                   (pt - pair.target[i]).norm()) < options.threshold_px;
+          triangulate(C0, R0, normalised(pair.current[i], camera), normalised(pair.target[i], camera), X, angle) &&
+          projectPlanar(out.initial, X, camera, p1) && projectPlanar(target, X, camera, pt) &&
+          std::max((p1 - pair.current[i]).norm(), (pt - pair.target[i]).norm()) < options.threshold_px;
       if (!good) {
         dropped = true;
         continue;
       }
       kept[k] = 1;
-      if (angle < options.min_triangulation_angle_rad)
-        continue;
+      if (angle < options.min_triangulation_angle_rad) continue;
       out.ids.push_back(pair.ids[i]);
       out.points.push_back(X);
-      sum2 += (p1 - pair.current[i]).squaredNorm() +
-              (pt - pair.target[i]).squaredNorm();
+      sum2 += (p1 - pair.current[i]).squaredNorm() + (pt - pair.target[i]).squaredNorm();
       terms += 2;
     }
-    st.inliers =
-        static_cast<std::size_t>(std::count(kept.begin(), kept.end(), 1));
+    st.inliers = static_cast<std::size_t>(std::count(kept.begin(), kept.end(), 1));
     st.triangulated = out.size();
-    st.reprojection_rms_px =
-        terms ? std::sqrt(sum2 / static_cast<double>(terms)) : -1.0;
-    st.sampson_rms_px = refinePlanarSampson(points, model, ws, kept.data(),
-                                            PlanarRefineOptions{0, 0});
-    if (round == 1 || !dropped)
-      break;
+    st.reprojection_rms_px = terms ? std::sqrt(sum2 / static_cast<double>(terms)) : -1.0;
+    st.sampson_rms_px = refinePlanarSampson(points, model, ws, kept.data(), PlanarRefineOptions{0, 0});
+    if (round == 1 || !dropped) break;
     mask = kept;
     refinePlanarSampson(points, model, ws, mask.data());
   }
-  if (out.size() < min_points)
-    st.too_few_points = true;
+  if (out.size() < min_points) st.too_few_points = true;
   return st;
 }
 
-ResectionStats PlanarResection::resect(
-    const Reconstruction &scene, const std::vector<int> &ids,
-    const std::vector<Eigen::Vector2d> &pixels, const CameraModel &camera,
-    const ResectionOptions &options, geometry::Pose2 &pose) {
+ResectionStats PlanarResection::resect(const Reconstruction &scene, const std::vector<int> &ids,
+                                       const std::vector<Eigen::Vector2d> &pixels, const CameraModel &camera,
+                                       const ResectionOptions &options, geometry::Pose2 &pose) {
   options.validate();
   if (ids.size() != pixels.size())
-    throw std::invalid_argument(
-        "PlanarResection::resect: ids and pixels of unequal sizes");
+    throw std::invalid_argument("PlanarResection::resect: ids and pixels of unequal sizes");
   ResectionStats st;
   // Match the image points to the reconstructed landmarks (both in increasing
   // id).
@@ -296,14 +252,12 @@ ResectionStats PlanarResection::resect(
     }
   }
   st.points = points_.size();
-  const std::size_t min_points =
-      static_cast<std::size_t>(std::max(3, options.min_points));
+  const std::size_t min_points = static_cast<std::size_t>(std::max(3, options.min_points));
   if (st.points < min_points) {
     st.too_few_points = true;
     return st;
   }
-  const double ax = camera.alphaX(), ay = camera.alphaY(), u0 = camera.u0(),
-               v0 = camera.v0();
+  const double ax = camera.alphaX(), ay = camera.alphaY(), u0 = camera.u0(), v0 = camera.v0();
   Eigen::Vector3d p(pose.x, pose.z, pose.phi);
   inlier_.assign(points_.size(), 1);
 
@@ -322,32 +276,26 @@ ResectionStats PlanarResection::resect(
       norms_.clear();
       for (std::size_t k = 0; k < points_.size(); ++k) {
         Eigen::Vector2d px;
-        if (projectPlanar(geometry::Pose2{p(0), p(1), p(2)}, points_[k], camera,
-                          px))
+        if (projectPlanar(geometry::Pose2{p(0), p(1), p(2)}, points_[k], camera, px))
           norms_.push_back((px - pixels_[k]).norm());
       }
-      if (norms_.size() < 3)
-        return false;
-      auto mid =
-          norms_.begin() + static_cast<std::ptrdiff_t>(norms_.size() / 2);
+      if (norms_.size() < 3) return false;
+      auto mid = norms_.begin() + static_cast<std::ptrdiff_t>(norms_.size() / 2);
       std::nth_element(norms_.begin(), mid, norms_.end());
       huber_k = std::max(huber_k, 2.0 * *mid);
     }
     std::size_t used = 0;
     for (std::size_t k = 0; k < points_.size(); ++k) {
-      if (mode == 1 && !inlier_[k])
-        continue;
+      if (mode == 1 && !inlier_[k]) continue;
       const Eigen::Vector3d &X = points_[k];
       const double dx = X.x() - p(0), dz = X.z() - p(1);
       const double xc = dx * c + dz * s, zc = -dx * s + dz * c;
       if (!(zc > 1e-9)) {
-        if (mode == 1)
-          return false;
-        continue; // behind the camera for this guess: no weight
+        if (mode == 1) return false;
+        continue;  // behind the camera for this guess: no weight
       }
       const double iz = 1.0 / zc;
-      const Eigen::Vector2d r(u0 + ax * xc * iz - pixels_[k].x(),
-                              v0 + ay * X.y() * iz - pixels_[k].y());
+      const Eigen::Vector2d r(u0 + ax * xc * iz - pixels_[k].x(), v0 + ay * X.y() * iz - pixels_[k].y());
       // d(xc)/d(x, z, phi) = (-c, -s, zc); d(zc)/d(x, z, phi) = (s, -c, -xc).
       const Eigen::Vector3d dxc(-c, -s, zc), dzc(s, -c, -xc);
       Eigen::Matrix<double, 2, 3> J;
@@ -356,38 +304,30 @@ ResectionStats PlanarResection::resect(
       double w = 1.0;
       if (mode == 0) {
         const double n = r.norm();
-        if (n > huber_k)
-          w = huber_k / n;
+        if (n > huber_k) w = huber_k / n;
       }
       JtJ.noalias() += w * J.transpose() * J;
       Jtr.noalias() += w * J.transpose() * r;
       ++used;
     }
-    if (used < 3)
-      return false;
+    if (used < 3) return false;
     delta = JtJ.ldlt().solve(Jtr);
     return delta.allFinite();
   };
   // Positions are in initial distances and the heading in radians: 1e-9 of
   // either is far below the noise.
-  auto converged = [](const Eigen::Vector3d &d) {
-    return d.cwiseAbs().maxCoeff() < 1e-9;
-  };
+  auto converged = [](const Eigen::Vector3d &d) { return d.cwiseAbs().maxCoeff() < 1e-9; };
   // After max_iterations, a step this small is convergence too (reweighting can
   // creep).
-  auto settled = [](const Eigen::Vector3d &d) {
-    return d.cwiseAbs().maxCoeff() < 1e-6;
-  };
+  auto settled = [](const Eigen::Vector3d &d) { return d.cwiseAbs().maxCoeff() < 1e-6; };
   // Reprojection errors [px] of every point at p; +inf behind the camera.
   auto classify = [&](double &rms) {
     std::size_t n = 0;
     double sum = 0.0;
     for (std::size_t k = 0; k < points_.size(); ++k) {
       Eigen::Vector2d px;
-      const bool front = projectPlanar(geometry::Pose2{p(0), p(1), p(2)},
-                                       points_[k], camera, px);
-      const double e2 = front ? (px - pixels_[k]).squaredNorm()
-                              : std::numeric_limits<double>::infinity();
+      const bool front = projectPlanar(geometry::Pose2{p(0), p(1), p(2)}, points_[k], camera, px);
+      const double e2 = front ? (px - pixels_[k]).squaredNorm() : std::numeric_limits<double>::infinity();
       inlier_[k] = e2 < options.threshold_px * options.threshold_px ? 1 : 0;
       if (inlier_[k]) {
         sum += e2;
@@ -406,11 +346,9 @@ ResectionStats PlanarResection::resect(
     Eigen::Vector3d delta;
     int iterations = 0;
     for (; iterations < options.max_iterations / 3; ++iterations) {
-      if (!step(0, 0.5 * options.threshold_px, delta))
-        break;
+      if (!step(0, 0.5 * options.threshold_px, delta)) break;
       p -= delta;
-      if (settled(delta))
-        break;
+      if (settled(delta)) break;
     }
     double rms = -1.0;
     std::size_t inliers = p.allFinite() ? classify(rms) : 0;
@@ -418,40 +356,31 @@ ResectionStats PlanarResection::resect(
     for (int pass = 0; pass < 3 && inliers >= min_points; ++pass) {
       ok = false;
       for (int it = 0; it < options.max_iterations; ++it, ++iterations) {
-        if (!step(1, 0.0, delta))
-          break;
+        if (!step(1, 0.0, delta)) break;
         p -= delta;
         ok = settled(delta);
-        if (converged(delta))
-          break;
+        if (converged(delta)) break;
       }
-      if (!ok)
-        break;
+      if (!ok) break;
       inliers = classify(rms);
     }
     out.iterations += iterations;
     out.inliers = inliers;
     out.rms_px = rms;
-    out.too_few_points =
-        inliers < min_points ||
-        static_cast<double>(inliers) <
-            options.min_inlier_fraction * static_cast<double>(out.points);
+    out.too_few_points = inliers < min_points ||
+                         static_cast<double>(inliers) < options.min_inlier_fraction * static_cast<double>(out.points);
     out.not_converged = !out.too_few_points && (!ok || !p.allFinite());
-    out.high_residual = !out.too_few_points && !out.not_converged &&
-                        !(rms <= options.max_rms_px);
+    out.high_residual = !out.too_few_points && !out.not_converged && !(rms <= options.max_rms_px);
     return out.accepted();
   };
   // From the guess (the last pose: the usual case), else from the linear planar
   // resection.
-  if (!solve(st) && linearGuess(camera, options.threshold_px, p))
-    solve(st);
-  if (st.accepted())
-    pose = geometry::Pose2{p(0), p(1), geometry::wrapAngle(p(2))};
+  if (!solve(st) && linearGuess(camera, options.threshold_px, p)) solve(st);
+  if (st.accepted()) pose = geometry::Pose2{p(0), p(1), geometry::wrapAngle(p(2))};
   return st;
 }
 
-bool PlanarResection::linearGuess(const CameraModel &camera,
-                                  double threshold_px, Eigen::Vector3d &pose) {
+bool PlanarResection::linearGuess(const CameraModel &camera, double threshold_px, Eigen::Vector3d &pose) {
   // With (c, s) = (cos phi, sin phi), p = x s - z c, q = x c + z s, a point (X,
   // Y, Z) seen at the normalised (u, v) gives two equations linear in w = (c,
   // s, p, q):
@@ -461,19 +390,16 @@ bool PlanarResection::linearGuess(const CameraModel &camera,
   //   inliers, then (phi, x, z) = (atan2(s, c), s p + c q, -c p + s q) with (p,
   //   q) / |(c, s)|.
   const std::size_t n = points_.size();
-  auto rowsOf = [&](std::size_t k, Eigen::Matrix<double, 2, 4> &A,
-                    Eigen::Vector2d &y) {
+  auto rowsOf = [&](std::size_t k, Eigen::Matrix<double, 2, 4> &A, Eigen::Vector2d &y) {
     const Eigen::Vector3d &X = points_[k];
     const double u = (pixels_[k].x() - camera.u0()) / camera.alphaX();
     const double v = (pixels_[k].y() - camera.v0()) / camera.alphaY();
-    A << u * X.z() - X.x(), -u * X.x() - X.z(), u, 1.0, v * X.z(), -v * X.x(),
-        v, 0.0;
+    A << u * X.z() - X.x(), -u * X.x() - X.z(), u, 1.0, v * X.z(), -v * X.x(), v, 0.0;
     y << 0.0, X.y();
   };
   auto poseOf = [](const Eigen::Vector4d &w, Eigen::Vector3d &out) {
     const double k = std::hypot(w(0), w(1));
-    if (!(k > 0.0) || !w.allFinite())
-      return false;
+    if (!(k > 0.0) || !w.allFinite()) return false;
     const double c = w(0) / k, s = w(1) / k, pp = w(2) / k, qq = w(3) / k;
     out << s * pp + c * qq, -c * pp + s * qq, std::atan2(s, c);
     return true;
@@ -489,16 +415,14 @@ bool PlanarResection::linearGuess(const CameraModel &camera,
       Aty.noalias() += A.transpose() * y;
     }
     const Eigen::FullPivLU<Eigen::Matrix4d> lu(AtA);
-    if (lu.rank() < 4)
-      return false;
+    if (lu.rank() < 4) return false;
     return poseOf(lu.solve(Aty), out);
   };
   auto inliersAt = [&](const Eigen::Vector3d &q, std::vector<std::size_t> &in) {
     in.clear();
     for (std::size_t k = 0; k < n; ++k) {
       Eigen::Vector2d px;
-      if (projectPlanar(geometry::Pose2{q(0), q(1), q(2)}, points_[k], camera,
-                        px) &&
+      if (projectPlanar(geometry::Pose2{q(0), q(1), q(2)}, points_[k], camera, px) &&
           (px - pixels_[k]).norm() < threshold_px)
         in.push_back(k);
     }
@@ -508,22 +432,19 @@ bool PlanarResection::linearGuess(const CameraModel &camera,
   Eigen::Vector3d candidate, found = pose;
   for (int it = 0; it < 100; ++it) {
     sample[0] = rng.uniformInt(n);
-    do
-      sample[1] = rng.uniformInt(n);
+    do sample[1] = rng.uniformInt(n);
     while (sample[1] == sample[0]);
-    if (!fit(sample, candidate))
-      continue;
+    if (!fit(sample, candidate)) continue;
     inliersAt(candidate, in);
     if (in.size() > best.size()) {
       best.swap(in);
       found = candidate;
     }
   }
-  if (best.size() < 3 || !fit(best, found))
-    return false;
+  if (best.size() < 3 || !fit(best, found)) return false;
   pose = found;
   return true;
 }
 
-} // namespace vision
-} // namespace episervo
+}  // namespace vision
+}  // namespace episervo

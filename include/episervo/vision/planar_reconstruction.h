@@ -30,11 +30,10 @@
 /// + alpha_x X_c / Z_c, v = v0 + alpha_y Y_c / Z_c. Pixels are absolute
 /// (vision/camera.h). Eigen only (no OpenCV).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "episervo/geometry/pose.h"
 #include "episervo/vision/camera.h"
@@ -48,13 +47,13 @@ struct ReconstructionOptions {
   /// reprojection error of a triangulated point in either view. About 3 sigma
   /// of the pixel noise; > 0.
   double threshold_px = 3.0;
-  int min_points = 8; ///< refuse with fewer inliers (values below 8 act as 8)
-  int ransac_iterations = 1000; ///< cap on the 3-point samples of the planar F
-                                ///< (adaptive stopping), > 0
+  int min_points = 8;            ///< refuse with fewer inliers (values below 8 act as 8)
+  int ransac_iterations = 1000;  ///< cap on the 3-point samples of the planar F
+                                 ///< (adaptive stopping), > 0
   /// A point whose two rays make a smaller angle [rad] is not kept in the scene
   /// (its depth would be noise), >= 0.
   double min_triangulation_angle_rad = 0.01;
-  std::uint64_t seed = 0; ///< seed of the RANSAC samples
+  std::uint64_t seed = 0;  ///< seed of the RANSAC samples
   /// \throws std::invalid_argument naming the first offending field.
   void validate() const;
 };
@@ -64,25 +63,23 @@ struct Reconstruction {
   /// The initial camera in the target frame, |(x, z)| = 1: the unit of length
   /// is the initial distance.
   geometry::Pose2 initial;
-  std::vector<int> ids;                ///< landmark ids, increasing
-  std::vector<Eigen::Vector3d> points; ///< their positions [initial distances]
+  std::vector<int> ids;                 ///< landmark ids, increasing
+  std::vector<Eigen::Vector3d> points;  ///< their positions [initial distances]
   std::size_t size() const { return ids.size(); }
 };
 
 struct ReconstructionStats {
-  std::size_t points_given = 0; ///< pairs passed in
-  std::size_t inliers = 0;      ///< inliers of the planar F that triangulate in
-                                ///< front, within the threshold
-  std::size_t triangulated =
-      0; ///< of those, the points kept in the scene (rays far enough apart)
-  double sampson_rms_px = -1.0; ///< RMS Sampson distance of the inliers to the
-                                ///< final F [px]; -1: not computed
-  double reprojection_rms_px = -1.0; ///< RMS reprojection error of the kept
-                                     ///< points, both views [px]; -1: none
-  bool too_few_points =
-      false; ///< refusing: fewer than max(8, min_points) inliers or kept points
-  bool degenerate = false; ///< refusing: no planar F or no baseline (e.g. the
-                           ///< initial image is the target's)
+  std::size_t points_given = 0;       ///< pairs passed in
+  std::size_t inliers = 0;            ///< inliers of the planar F that triangulate in
+                                      ///< front, within the threshold
+  std::size_t triangulated = 0;       ///< of those, the points kept in the scene (rays far enough apart)
+  double sampson_rms_px = -1.0;       ///< RMS Sampson distance of the inliers to the
+                                      ///< final F [px]; -1: not computed
+  double reprojection_rms_px = -1.0;  ///< RMS reprojection error of the kept
+                                      ///< points, both views [px]; -1: none
+  bool too_few_points = false;        ///< refusing: fewer than max(8, min_points) inliers or kept points
+  bool degenerate = false;            ///< refusing: no planar F or no baseline (e.g. the
+                                      ///< initial image is the target's)
   bool accepted() const { return !too_few_points && !degenerate; }
   const char *refusalReason() const;
 };
@@ -98,47 +95,40 @@ struct ReconstructionStats {
 /// camera or reproject beyond the threshold are dropped and F refined once more
 /// without them. Deterministic for a seed. \p out is meaningful only if the
 /// returned stats are accepted().
-ReconstructionStats reconstructPlanar(const Correspondences &pair,
-                                      const CameraModel &camera,
-                                      const ReconstructionOptions &options,
-                                      Reconstruction &out);
+ReconstructionStats reconstructPlanar(const Correspondences &pair, const CameraModel &camera,
+                                      const ReconstructionOptions &options, Reconstruction &out);
 
 /// Options of PlanarResection::resect().
 struct ResectionOptions {
-  double threshold_px = 4.0; ///< a point is an inlier when its reprojection
-                             ///< error is below this [px], > 0
-  double max_rms_px = 3.0; ///< refuse when the inliers' RMS reprojection error
-                           ///< exceeds this [px], > 0
-  int min_points = 8; ///< refuse with fewer inliers (values below 3 act as 3)
-  double min_inlier_fraction = 0.5; ///< refuse when fewer than this fraction of
-                                    ///< the matched points are inliers
-  int max_iterations = 30;          ///< Gauss-Newton iterations, > 0
+  double threshold_px = 4.0;         ///< a point is an inlier when its reprojection
+                                     ///< error is below this [px], > 0
+  double max_rms_px = 3.0;           ///< refuse when the inliers' RMS reprojection error
+                                     ///< exceeds this [px], > 0
+  int min_points = 8;                ///< refuse with fewer inliers (values below 3 act as 3)
+  double min_inlier_fraction = 0.5;  ///< refuse when fewer than this fraction of
+                                     ///< the matched points are inliers
+  int max_iterations = 30;           ///< Gauss-Newton iterations, > 0
   /// \throws std::invalid_argument naming the first offending field.
   void validate() const;
 };
 
 struct ResectionStats {
-  std::size_t points = 0; ///< image points matched to a reconstructed landmark
-  std::size_t inliers =
-      0; ///< of those, within threshold_px of their reprojection
-  double rms_px =
-      -1.0; ///< RMS reprojection error of the inliers [px]; -1: not computed
-  int iterations = 0; ///< Gauss-Newton iterations used
-  bool too_few_points =
-      false; ///< refusing: fewer inliers than min_points or min_inlier_fraction
-  bool not_converged = false; ///< refusing: no convergence, a non-finite pose,
-                              ///< or an inlier behind the camera
-  bool high_residual = false; ///< refusing: rms_px > max_rms_px
-  bool accepted() const {
-    return !too_few_points && !not_converged && !high_residual;
-  }
+  std::size_t points = 0;       ///< image points matched to a reconstructed landmark
+  std::size_t inliers = 0;      ///< of those, within threshold_px of their reprojection
+  double rms_px = -1.0;         ///< RMS reprojection error of the inliers [px]; -1: not computed
+  int iterations = 0;           ///< Gauss-Newton iterations used
+  bool too_few_points = false;  ///< refusing: fewer inliers than min_points or min_inlier_fraction
+  bool not_converged = false;   ///< refusing: no convergence, a non-finite pose,
+                                ///< or an inlier behind the camera
+  bool high_residual = false;   ///< refusing: rms_px > max_rms_px
+  bool accepted() const { return !too_few_points && !not_converged && !high_residual; }
   const char *refusalReason() const;
 };
 
 /// Planar resection of the current camera against a Reconstruction. Holds its
 /// work buffers.
 class PlanarResection {
-public:
+ public:
   /// \p ids, \p pixels: the current image (absolute pixels, ids increasing); \p
   /// camera: the believed intrinsics; \p pose: in, the initial guess (e.g. the
   /// last resected pose); out, the estimate [initial distances, rad],
@@ -148,28 +138,25 @@ public:
   /// (reprojection error < threshold_px), re-classified, three times. If that
   /// is refused (a guess too far off), again from the linear planar resection
   /// (RANSAC over pairs of points: two points fix (x, z, phi) linearly).
-  ResectionStats resect(const Reconstruction &scene,
-                        const std::vector<int> &ids,
-                        const std::vector<Eigen::Vector2d> &pixels,
-                        const CameraModel &camera,
+  ResectionStats resect(const Reconstruction &scene, const std::vector<int> &ids,
+                        const std::vector<Eigen::Vector2d> &pixels, const CameraModel &camera,
                         const ResectionOptions &options, geometry::Pose2 &pose);
 
-private:
+ private:
   /// A pose from the linear planar resection of the matched points (2-point
   /// RANSAC); false if none.
-  bool linearGuess(const CameraModel &camera, double threshold_px,
-                   Eigen::Vector3d &pose);
-  std::vector<Eigen::Vector3d> points_; ///< matched 3-D points
-  std::vector<Eigen::Vector2d> pixels_; ///< their image points
+  bool linearGuess(const CameraModel &camera, double threshold_px, Eigen::Vector3d &pose);
+  std::vector<Eigen::Vector3d> points_;  ///< matched 3-D points
+  std::vector<Eigen::Vector2d> pixels_;  ///< their image points
   std::vector<std::uint8_t> inlier_;
-  std::vector<double> norms_; ///< reprojection errors, for the median
+  std::vector<double> norms_;  ///< reprojection errors, for the median
 };
 
 /// Projection of a world point into a planar camera at \p pose (conventions
 /// above), in absolute pixels; false when the point is not in front of the
 /// camera (Z_c <= 0).
-bool projectPlanar(const geometry::Pose2 &pose, const Eigen::Vector3d &point,
-                   const CameraModel &camera, Eigen::Vector2d &pixel);
+bool projectPlanar(const geometry::Pose2 &pose, const Eigen::Vector3d &point, const CameraModel &camera,
+                   Eigen::Vector2d &pixel);
 
-} // namespace vision
-} // namespace episervo
+}  // namespace vision
+}  // namespace episervo

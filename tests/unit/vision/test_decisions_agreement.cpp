@@ -95,8 +95,8 @@ void compareDecisions(const std::string& name, const Recorded& rec, Tally& tally
     // skipped because it cannot move the ratio by a factor 2 (the decision's margin): 0.5 (measured
     // on these frames: at most 20 %, outliers_demo). 1.8 = 2 / 1.1 separates the two cases (the
     // refined ratio below 1.8 x the threshold puts the DLT's below 2 x: refined).
-    const bool near = sa.parallax_ratio < 1.8 * sc.epipoles.min_parallax_ratio ||
-                      sa.homography_rms_px < 1.8 * sc.epipoles.min_parallax_px;
+    const bool near = sa.parallax_ratio < 1.8 * sc.epipoles.estimator.min_parallax_ratio ||
+                      sa.homography_rms_px < 1.8 * sc.epipoles.estimator.min_parallax_px;
     const double ratio_error = std::fabs(sb.parallax_ratio / sa.parallax_ratio - 1.0);
     EXPECT_LT(ratio_error, near ? 1e-5 : 0.5) << where << ": " << sa.parallax_ratio << " vs " << sb.parallax_ratio;
     if (near)

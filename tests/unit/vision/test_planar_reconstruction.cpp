@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 
+#include "episervo/common/random.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/vision/planar_reconstruction.h"
 #include "scene_landmarks.h"
@@ -16,7 +17,7 @@
 
 namespace ev = episervo::vision;
 namespace eg = episervo::geometry;
-namespace es = episervo::sim;
+namespace ec = episervo::common;
 using ev::testing::kDeg;
 
 namespace {
@@ -34,7 +35,7 @@ ev::Scene roomScene() {
 /// The initial pair of a run starting at \p start: current = the initial image, target = the target image, both with
 /// noise sigma (drawn from rng) and, in the initial image, a fraction of outliers.
 ev::Correspondences initialPair(const ev::Scene& scene, const eg::Pose2& start, double sigma, double outliers,
-                                es::Random& rng) {
+                                ec::Random& rng) {
   const ev::CameraModel cam = ev::testing::paperCamera();
   ev::Correspondences pair;
   ev::testing::makeCorrespondences(scene, start, cam, pair);
@@ -44,7 +45,7 @@ ev::Correspondences initialPair(const ev::Scene& scene, const eg::Pose2& start, 
 }
 
 /// The current image at \p pose (ids, pixels), with noise and outliers.
-void currentImage(const ev::Scene& scene, const eg::Pose2& pose, double sigma, double outliers, es::Random& rng,
+void currentImage(const ev::Scene& scene, const eg::Pose2& pose, double sigma, double outliers, ec::Random& rng,
                   std::vector<int>& ids, std::vector<Eigen::Vector2d>& pixels) {
   const ev::CameraModel cam = ev::testing::paperCamera();
   ev::Correspondences m;
@@ -87,7 +88,7 @@ const eg::Pose2 kStarts[] = {{-3, -8, -30 * kDeg}, {-4, -14, 0}, {7, -18, 9 * kD
 
 TEST(PlanarProjection, EqualsViSPsProjection) {
   const ev::CameraModel cam = ev::testing::paperCamera();
-  es::Random rng(3, 0);
+  ec::Random rng(3, 0);
   for (int trial = 0; trial < 200; ++trial) {
     const eg::Pose2 pose = ev::testing::randomPoseBehind(rng);
     const Eigen::Vector3d X(rng.uniform(-5, 5), rng.uniform(-2, 0.5), rng.uniform(2, 14));
@@ -107,7 +108,7 @@ TEST(PlanarReconstruction, NoiseFreeIsExactUpToScale) {
   const ev::Scene scene = roomScene();
   const ev::CameraModel cam = ev::testing::paperCamera();
   for (const eg::Pose2& start : kStarts) {
-    es::Random rng(1, 0);
+    ec::Random rng(1, 0);
     const ev::Correspondences pair = initialPair(scene, start, 0.0, 0.0, rng);
     ev::Reconstruction rec;
     const ev::ReconstructionStats st = ev::reconstructPlanar(pair, cam, {}, rec);
@@ -136,7 +137,7 @@ TEST(PlanarReconstruction, NoiseFreeIsExactUpToScale) {
 TEST(PlanarResection, NoiseFreeIsExactAtAnyDistanceIncludingTheGoal) {
   const ev::Scene scene = roomScene();
   const ev::CameraModel cam = ev::testing::paperCamera();
-  es::Random rng(2, 0);
+  ec::Random rng(2, 0);
   const eg::Pose2 start = kStarts[0];
   const double d0 = std::hypot(start.x, start.z);
   const ev::Correspondences pair = initialPair(scene, start, 0.0, 0.0, rng);
@@ -172,7 +173,7 @@ TEST(PlanarResection, AtTheGoalUnderOnePixelNoiseWithinTheCramerRaoSpread) {
     Eigen::Vector3d sum2 = Eigen::Vector3d::Zero(), cr2 = Eigen::Vector3d::Zero();
     const int trials = 100;
     for (int t = 0; t < trials; ++t) {
-      es::Random rng(100 + static_cast<std::uint64_t>(t), 0);
+      ec::Random rng(100 + static_cast<std::uint64_t>(t), 0);
       const ev::Correspondences pair = initialPair(scene, start, 1.0, 0.0, rng);
       ev::Reconstruction rec;
       ASSERT_TRUE(ev::reconstructPlanar(pair, cam, {}, rec).accepted());
@@ -217,7 +218,7 @@ TEST(PlanarResection, TwentyPercentOutliersInTheInitialAndCurrentImages) {
     Eigen::Vector3d cr2 = Eigen::Vector3d::Zero();
     const int trials = 50;
     for (int t = 0; t < trials; ++t) {
-      es::Random rng(200 + static_cast<std::uint64_t>(t), 0);
+      ec::Random rng(200 + static_cast<std::uint64_t>(t), 0);
       const ev::Correspondences pair = initialPair(scene, start, 1.0, 0.2, rng);
       ev::Correspondences truth;
       for (std::size_t i = 0; i < pair.size(); ++i) {
@@ -265,7 +266,7 @@ TEST(PlanarResection, TwentyPercentOutliersInTheInitialAndCurrentImages) {
 TEST(PlanarReconstruction, RefusesWithoutBaselineOrPoints) {
   const ev::Scene scene = roomScene();
   const ev::CameraModel cam = ev::testing::paperCamera();
-  es::Random rng(4, 0);
+  ec::Random rng(4, 0);
   ev::Reconstruction rec;
   // The initial image is the target image: no baseline, every row of the linear system is 0.
   const ev::Correspondences same = initialPair(scene, {0, 0, 0}, 0.0, 0.0, rng);
@@ -284,7 +285,7 @@ TEST(PlanarReconstruction, RefusesWithoutBaselineOrPoints) {
 TEST(PlanarResection, RefusesTooFewPointsAndGarbage) {
   const ev::Scene scene = roomScene();
   const ev::CameraModel cam = ev::testing::paperCamera();
-  es::Random rng(5, 0);
+  ec::Random rng(5, 0);
   ev::Reconstruction rec;
   ASSERT_TRUE(ev::reconstructPlanar(initialPair(scene, kStarts[1], 0.0, 0.0, rng), cam, {}, rec).accepted());
   std::vector<int> ids;
