@@ -5,7 +5,8 @@ without depth correction, through the episervo binary (`episervo run`), and a ta
 usage: noise-seeds.py EPISERVO OUTDIR [--seeds N] [--jobs J] [-- --set K=V ...]
 
 Runs config/scenarios/{fig2_a,fig2_b,fig2_c,fig6_noise}.yaml with `epipoles.source=estimated`, the room scene,
-the near-goal hand-over and sigma = 1 px (overridable after `--`: e.g. `-- --set camera.noise_px=2`),
+the planar-motion estimator, the near-goal hand-over and sigma = 1 px (overridable after `--`: e.g.
+`-- --set camera.noise_px=2`, `-- --set epipoles.estimator=planar_ransac --set camera.outlier_ratio=0.2`),
 `controller.depth_correction` false and true, `sim.seed` 1..N. Writes OUTDIR/finals.csv (one row per run:
 pose, depth_correction, seed, final x [m], z [m], phi [deg], max z [m], hold rows, hand-over, step 2) and prints
 a Markdown table of the worst |x|, |phi|, |z| per pose and setting, and how many runs meet the issue's bounds
@@ -33,7 +34,7 @@ def run(binary, outdir, pose, depth, seed, extra):
         cmd = [binary, "run", os.path.join(ROOT, "config", "scenarios", pose + ".yaml"), "--out", out,
                "--no-progress", "--set", "epipoles.source=estimated",
                "--set", "scene=" + os.path.join(ROOT, "scenes", "default.yaml"),
-               "--set", "epipoles.handover=resection", "--set", "camera.noise_px=1",
+               "--set", "epipoles.estimator=planar", "--set", "epipoles.handover=resection", "--set", "camera.noise_px=1",
                "--set", "controller.depth_correction=" + ("true" if depth else "false"),
                "--set", "sim.seed=%d" % seed] + extra
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)

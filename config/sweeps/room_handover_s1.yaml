@@ -1,0 +1,24 @@
+# Issue 15's bound on the room: 100 random starts, epipoles estimated from the room's landmarks
+# (scenes/default.yaml) with sigma = 1 px at 30 Hz, the planar-motion estimator, the near-goal
+# hand-over to the resected camera, and depth correction; success = the depth-corrected bounds.
+# The starts are those of the lead's baseline sweep (same box, seed 7): on main (fm_8point, no
+# hand-over, no depth correction) 2/100 reached |x| <= 3 cm, |phi| <= 0.5 deg (71/100 noise-free).
+#   episervo sweep config/sweeps/room_handover_s1.yaml -j 2      # -> out/room_handover_s1/
+# Results: README, "Noise on the room".
+name: room_handover_s1
+base: ../scenarios/default.yaml
+trials: 100
+seed: 7
+vary:
+  robot.initial_pose: {uniform: [[-8, -25, -30], [8, -6, 30]]}
+set:
+  scene: ../../scenes/default.yaml     # relative to this file
+  epipoles.source: estimated
+  epipoles.estimator: planar
+  epipoles.handover: resection
+  camera.noise_px: 1
+  controller.depth_correction: true
+success:
+  max_abs_x_m: 0.03
+  max_abs_phi_deg: 0.5
+  max_abs_z_m: 0.15
