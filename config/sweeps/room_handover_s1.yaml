@@ -18,6 +18,7 @@ set:
   epipoles.handover: resection
   camera.noise_px: 1
   controller.depth_correction: true
+  sim.duration_s: 140                  # step 2 runs after T = 100 s (the Fig. 2 scenarios' 140 s)
 success:
   max_abs_x_m: 0.03
   max_abs_phi_deg: 0.5
