@@ -185,20 +185,23 @@ KeyDef key(std::string name, Access access, std::string unit, std::string descri
   return def;
 }
 
-/// A key on a std::string member that takes one of \p names (the estimator's methods, by the name its registry
-/// gives them): read as a choice (an unknown name is refused with the list and a suggestion), written bare.
+using Source = sim::EpipolesConfig::Source;
+
+/// `epipoles.estimator`: a std::string member (vision::EstimatorOptions::method) read as a choice among
+/// the estimator registry's names (vision::estimatorNames()), so that an unknown name is refused where
+/// it is written, like an enum's; written unquoted, like an enum.
 template <class Access>
-KeyDef nameKey(std::string name, Access access, std::vector<std::string> names, std::string unit,
-               std::string description) {
-  KeyDef def = key(std::move(name), access, std::move(unit), std::move(description));
-  def.read = [access, names](Scenario& s, const YamlValue& v, const Location& at) {
-    access(s) = names[readChoice(v, at, names)];
+KeyDef estimatorKey(std::string name, Access access, std::string unit, std::string description) {
+  std::string names;
+  for (const std::string& n : vision::estimatorNames()) names += (names.empty() ? "" : "|") + n;
+  KeyDef def = key(std::move(name), access, std::move(unit), std::move(description) + names);
+  def.read = [access](Scenario& s, const YamlValue& v, const Location& at) {
+    const std::vector<std::string> known = vision::estimatorNames();
+    access(s) = known[readChoice(v, at, known)];
   };
   def.write = [access](const Scenario& s) { return access(s); };
   return def;
 }
-
-using Source = sim::EpipolesConfig::Source;
 using Images = sim::OutputConfig::Images;
 using Handover = sim::EpipolesConfig::Handover;
 
@@ -221,7 +224,7 @@ std::vector<KeyDef> keyTable() {
     key("camera.rate_hz", [](auto& s) -> auto& { return s.camera.rate_hz; }, "Hz", "camera frame rate; estimated epipoles are refreshed at this rate"),
 
     key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
-    nameKey("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, vision::estimatorNames(), "-", "estimator of estimated epipoles: " + choices(vision::estimatorNames())),
+    estimatorKey("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, "-", "estimator of estimated epipoles: "),
     key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators (planar_ransac: Sampson distance), ~3 sigma, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.estimator.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.estimator.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
@@ -236,6 +239,7 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.resection_threshold_px", [](auto& s) -> auto& { return s.epipoles.resection_threshold_px; }, "px", "resection inlier threshold on the reprojection error (3/4 of it: the reconstruction's Sampson distance); ~2-3 x 2 sigma at the goal; > 0"),
     key("epipoles.resection_max_rms_px", [](auto& s) -> auto& { return s.epipoles.resection_max_rms_px; }, "px", "refuse a resection whose inliers' RMS reprojection error exceeds this (sigma gives ~2 sigma at the goal), > 0"),
 
+    key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper"),
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.smc.d; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),
     key("controller.T_s", [](auto& s) -> auto& { return s.controller.smc.T; }, "s", "time to drive the epipoles to zero, T in (18), > 0"),

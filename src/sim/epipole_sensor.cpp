@@ -51,7 +51,12 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
   matches_.current.reserve(n);
   matches_.target.reserve(n);
   matches_.is_outlier.reserve(n);
+  estimator_.reserve(n);  // no allocation in a frame, whatever the number of points seen
+  estimate_.inliers.reserve(n);
+  frozen_monitor_.reserve(2 * n);
   if (third_view_) {
+    estimator_initial_.reserve(n);
+    estimate_initial_.inliers.reserve(n);
     for (vision::ImagePoints* p : {&initial_, &current_corrupted_}) {
       p->ids.reserve(n);
       p->pixels.reserve(n);
@@ -71,6 +76,8 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
     vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
     if (faults) faults->corruptImage(true_camera_, matches_);
   }
+  m.points = &matches_;
+  m.pose.valid = false;
   if (frozen_monitor_.update(matches_, pose)) {
     markFrozenImage(rec, matches_.size());
     m.valid = false;
@@ -86,7 +93,8 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
   m.heading_measured = false;
   if (m.valid) {
     m.e = estimate_.epipoles;
-    m.branch = estimate_.branch;
+    m.branch = estimate_.branch;  // filtered at the end (filterBranch), whichever source the frame's measurement comes from
+    m.pose = control::RelativePose{estimate_.R, estimate_.t, true};
   } else if (st.degenerate && !st.too_few_points && !st.high_residual) {
     // No parallax: if the homography is a rotation, the camera centre is at the target's and
     // the heading is still measured (the terminal rotation needs nothing else).

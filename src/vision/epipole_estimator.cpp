@@ -88,16 +88,6 @@ struct PointSet {
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-
-const char* toString(Decisions decisions) { return decisions == Decisions::OpenCv ? "opencv" : "fast"; }
-
-std::vector<std::string> estimatorNames() {
-  std::vector<std::string> names;
-  for (const auto& r : estimators::registry()) names.emplace_back(r.name);
-  return names;
-}
-
 const char* EstimatorStats::refusalReason() const {
   if (too_few_points) return "too_few_points";
   if (wrong_shape) return "wrong_shape";

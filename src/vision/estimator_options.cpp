@@ -1,6 +1,6 @@
 /// \file estimator_options.cpp
-/// \brief The estimator's options: validate() (no OpenCV here; the methods' names are the registry's,
-/// estimatorNames()).
+/// \brief The estimator's options: the names of the methods (the registry's) and of the decisions,
+/// and validate() (no OpenCV here).
 
 #include <algorithm>
 #include <cmath>
@@ -9,16 +9,24 @@
 
 #include "episervo/common/config_error.h"
 #include "episervo/vision/epipole_estimator.h"
+#include "estimators/model_estimator.h"
 
 namespace episervo {
 namespace vision {
 
+const char* toString(Decisions decisions) { return decisions == Decisions::OpenCv ? "opencv" : "fast"; }
+
+std::vector<std::string> estimatorNames() {
+  std::vector<std::string> names;
+  for (const auto& r : estimators::registry()) names.emplace_back(r.name);
+  return names;
+}
+
 void EstimatorOptions::validate() const {
   using namespace common;
-  const std::vector<std::string> names = estimatorNames();
-  if (std::find(names.begin(), names.end(), method) == names.end()) {
+  if (!estimators::findRegistration(method)) {
     std::string known;
-    for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+    for (const std::string& name : estimatorNames()) known += (known.empty() ? "" : ", ") + name;
     throw ConfigError(&method, "EstimatorOptions::method", "expected one of " + known + ", got '" + method + "'");
   }
   if (decisions != Decisions::Fast && decisions != Decisions::OpenCv)

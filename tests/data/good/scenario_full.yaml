@@ -29,6 +29,7 @@ epipoles:
   resection_threshold_px: 5
   resection_max_rms_px: 3.5
 controller:
+  type: epipolar_smc
   focal_mm: 6.3
   d_m: 10
   T_s: 80

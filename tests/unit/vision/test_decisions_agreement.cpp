@@ -27,7 +27,7 @@ namespace {
 
 const std::string kSource = EPISERVO_SOURCE_DIR;
 
-/// The estimator options of the sensor (the scenario's `epipoles.estimator`), with the given decisions.
+/// The estimator options of the sensor (the scenario's epipoles.estimator), with the given decisions.
 ev::EstimatorOptions optionsOf(const es::EpipolesConfig& c, ev::Decisions decisions) {
   ev::EstimatorOptions o = c.estimator;
   o.decisions = decisions;
@@ -48,7 +48,7 @@ Recorded record(const std::string& scenario_file, const std::vector<std::string>
   es::StepRecord r;
   for (long frame = 0; sim.step(r);) {
     if (r.estimate.frame && !(r.estimate.flags & es::kFlagFrozenImage) && frame++ % stride == 0)
-      rec.frames.push_back(sim.sensor()->lastCorrespondences());
+      rec.frames.push_back(*sim.source().lastCorrespondences());
   }
   return rec;
 }
@@ -60,7 +60,7 @@ struct Tally {
 
 void compareDecisions(const std::string& name, const Recorded& rec, Tally& tally) {
   const es::Scenario& sc = rec.scenario;
-  const double alpha_e = sc.controller.focal_mm / sc.camera.pixel_mm;
+  const double alpha_e = sc.believedAlphaX();
   const ev::CameraModel believed(alpha_e, alpha_e, sc.camera.image_size_px[0], sc.camera.image_size_px[1]);
   ev::EpipoleEstimator reference(optionsOf(sc.epipoles, ev::Decisions::OpenCv));
   ev::EpipoleEstimator fast(optionsOf(sc.epipoles, ev::Decisions::Fast));
