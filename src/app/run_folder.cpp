@@ -9,6 +9,7 @@
 #include "episervo/app/plots.h"
 #include "episervo/app/progress.h"
 #include "episervo/app/run_images.h"
+#include "episervo/app/run_page.h"
 #include "episervo/io/files.h"
 #include "episervo/io/log_csv.h"
 #include "episervo/io/scenario_yaml.h"
@@ -24,11 +25,12 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// The simulation alone: no folder, no products (a sweep trial without --keep-runs).
+/// The simulation alone: no folder, no products (a sweep trial without --keep-runs). wall_time_s: the
+/// loop alone (Simulation::run), as in runToFolder().
 RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& scene) {
-  const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
   RunResult result;
+  const auto start = std::chrono::steady_clock::now();
   result.summary = simulation.run();
   result.wall_time_s = secondsSince(start);
   return result;
@@ -42,14 +44,20 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   AtomicOutputDir dir(out_dir);
   io::saveScenario(scenario, dir.file("config.resolved.yaml"));
 
-  const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
-  std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4
-  if (products.images && scenario.output.images != sim::OutputConfig::Images::Off)
+  std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4, index.html
+  std::unique_ptr<RunPage> page;
+  if (products.images && scenario.output.images != sim::OutputConfig::Images::Off) {
     images = std::make_unique<RunImageWriter>(scenario, scene, dir.tempPath(), scenario.scene, warnings);
+    page = std::make_unique<RunPage>(scenario, simulation.stepCount());
+  }
   io::LogWriter log(dir.file("log.csv"));
   Progress progress(products.progress, "", static_cast<std::size_t>(simulation.stepCount()), false);
   RunResult result;
+  // wall_time_s (and summary.json's real_time_factor): the loop alone, every step with its log row (and
+  // its image, when on) to the log's close; not the start-up (loading, the Simulation's construction and
+  // its first camera frame, the renderer's set-up) nor the video's encoding or the plots.
+  const auto start = std::chrono::steady_clock::now();
   result.summary = simulation.run([&](const sim::StepRecord& r) {
     log.write(r);
     progress.update(static_cast<std::size_t>(r.step + 1), [&](std::size_t done) {
@@ -58,10 +66,11 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
       return std::string(text);
     });
     if (images) images->record(r, simulation.source().lastCorrespondences());
+    if (page) page->record(r);
   });
   log.close();
-  if (images) images->finish();
   result.wall_time_s = secondsSince(start);
+  if (images) images->finish();
   progress.finish();
   io::writeTextFile(dir.file("summary.json"), io::summaryJson(result.summary, result.wall_time_s));
   if (products.plots && scenario.output.plots) {
@@ -72,6 +81,7 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
       warnings << "episervo: warning: no plots: " << e.what() << "\n";
     }
   }
+  if (page) page->write(dir.tempPath(), result.summary, result.wall_time_s, *images);  // after plots/: it links them
   dir.commit();
   result.folder = dir.finalPath();
   return result;

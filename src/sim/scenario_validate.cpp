@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "episervo/sim/controllers.h"
 #include "episervo/sim/scenario.h"
@@ -117,6 +118,14 @@ void Scenario::validate() const {
   camera.validate();
   epipoles.validate();
   requireImagePoints(*this);
+  // The bounds of the field of view lie inside the image (the task's fov_half_width is derived from it).
+  const double half_width = 0.5 * camera.image_size_px[0];
+  for (const auto& [margin, key] : {std::pair{controller.smc.fov_margin, "controller.fov_margin_px"},
+                                    std::pair{controller.smc.fov_axis_margin, "controller.fov_axis_margin_px"}}) {
+    if (std::isfinite(margin) && margin >= 0.0 && !(margin < half_width))
+      throw ConfigError(key, "expected less than half the image width (camera.image_size_px[0] / 2 = " +
+                                 show(half_width) + " px), got " + show(margin));
+  }
   controller.validate();
   sim.validate();
   if (sim.dt_s > sim.duration_s) {

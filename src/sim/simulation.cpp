@@ -8,6 +8,7 @@
 #include "episervo/geometry/third_view.h"
 #include "episervo/sim/controllers.h"
 #include "episervo/sim/epipole_sensor.h"
+#include "episervo/sim/visibility.h"
 
 namespace episervo {
 namespace sim {
@@ -21,6 +22,7 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   // layer sized for dt gave a loop gain of 3.3 per frame: a +-0.5 deg limit cycle of the heading).
   const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
   p.control_period = framed ? std::max(sc.sim.dt_s, 1.0 / sc.camera.rate_hz) : sc.sim.dt_s;
+  p.fov_half_width = 0.5 * sc.camera.image_size_px[0];
   return p;
 }
 
@@ -32,6 +34,11 @@ Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : s
   faults_ = std::make_unique<FaultInjector>(scenario_.faults, scenario_.sim.seed, 1.0 / scenario_.camera.rate_hz);
   if (scene) scene_ = *scene;
   source_ = makeMeasurementSource(scenario_, scene ? &scene_ : nullptr);
+  if (scene) {
+    const CameraConfig& c = scenario_.camera;
+    visibility_ = std::make_unique<LandmarkVisibility>(
+        *scene, vision::CameraModel(c.alphaX(), c.alphaY(), c.image_size_px[0], c.image_size_px[1]));
+  }
   measure(0);
   if (!measurement_.valid)
     throw ConfigError("scene", std::string("the epipoles cannot be estimated at the initial pose (") +
@@ -103,6 +110,7 @@ bool Simulation::step(StepRecord& r) {
   if (k_ == 0) r.estimate.frame = framed();
   r.faults = frame_faults_;
   recordThirdView(state, r);
+  r.visible = visibility_ ? visibility_->count(pose_) : -1;
   if (const ResectionHandover* h = source_->handover()) r.handover = h->record();
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
@@ -128,6 +136,7 @@ RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observe
   RunStatistics stats(scenario_.name, scenario_.controller.smc.T, scenario_.sim.converged_x_m,
                       scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
   stats.setDepthCorrection(scenario_.controller.smc.depth_correction);
+  stats.setVisibility(scenario_.epipoles.estimator.min_points, scenario_.sim.dt_s);
   stats.setHandover(source_->handover() != nullptr, source_->handover() && source_->handover()->ready());
   StepRecord r;
   while (step(r)) {

@@ -6,6 +6,8 @@
 /// A scenario holds them as `controller.smc` (sim/scenario.h); the key table maps the keys
 /// `controller.kc`, `controller.d_m`, ... onto these members (io/scenario_yaml.cpp).
 
+#include <cmath>
+
 #include "episervo/control/laws.h"
 
 namespace episervo {
@@ -25,8 +27,28 @@ struct EpipolarSmcParams : DecouplingGains {
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
   double depth_min_bearing = 0.05;    ///< |atan(e_tx(0)/alpha)| below this: depth unobservable [rad], in (0, pi/2)
+  /// Field of view (README, "Keeping the scene in view"). false: the paper's references (18) and laws.
+  /// true: the FOV-aware references (EpipoleReferenceTrajectory::fovAware()) and the FOV guard:
+  /// whenever |e_cx| >= ecx_max, no component of the command moves e_cx outwards.
+  bool fov_aware = false;
+  double fov_half_width = 320.0;  ///< half the image width the controller sees [px], > 0 (derived in a scenario)
+  /// |e_cx| <= ecxMax() = fov_half_width - fov_margin [px], in [0, fov_half_width)
+  double fov_margin = 40.0;
+  double fov_ratio = 1.0;  ///< rho of the FOV-aware references: |e^d_cx| ~ rho |e^d_tx|, > 0
+  /// The references stay within this fraction of both bounds (A_max = this x ecxMax()), in (0, 1]
+  double fov_reference_fraction = 0.9;
+  /// The target's axis point stays within fov_half_width - this of the centre [px], in [0, fov_half_width)
+  double fov_axis_margin = 0.0;
+  double fov_reverse_bearing = 40.0 * M_PI / 180.0;  ///< beta_rev: a start beyond this bearing reverses first [rad]
+  double fov_switch_bearing = 36.0 * M_PI / 180.0;   ///< beta_sw: the reverse ends at this bearing [rad], < beta_rev
+  /// The bound on |e_cx| [px]: fov_half_width - fov_margin.
+  double ecxMax() const { return fov_half_width - fov_margin; }
   /// Throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first bad member.
+  /// The margins are checked against fov_half_width by the task (validateFieldOfView()), since a scenario
+  /// derives the half width from its camera (it checks the margins against the image itself).
   void validate() const;
+  /// validate(), and the margins inside fov_half_width (fov_margin, fov_axis_margin < fov_half_width).
+  void validateFieldOfView() const;
 };
 
 }  // namespace control

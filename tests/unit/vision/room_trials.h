@@ -49,6 +49,7 @@ inline const std::vector<geometry::Pose2>& fig2PosesAt(double d) {
     if (std::hypot(start.x, start.z) <= d) continue;
     sim::Scenario sc;
     sc.robot.initial_pose = start;
+    sc.controller.smc.fov_aware = false;  // the paper's law: the Fig. 2 paths (a scenario's default is FOV-aware)
     sim::Simulation s(sc);
     sim::StepRecord record;
     while (s.step(record)) {
