@@ -19,7 +19,9 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal", "visible"};
+      "initial_valid", "initial_inliers", "initial_refusal", "visible",
+      "handover", "resection_inliers", "resection_rms_px", "resection_x", "resection_z", "resection_phi_rad",
+      "resection_refusal"};
   return columns;
 }
 
@@ -110,6 +112,14 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, static_cast<long>(tv.inliers));
   p = put(p, tv.refusal ? tv.refusal : "");
   p = put(p, end, static_cast<long>(r.visible));
+  const sim::HandoverRecord& h = r.handover;
+  p = put(p, end, static_cast<long>(h.used ? 1 : 0));
+  p = put(p, end, static_cast<long>(h.inliers));
+  p = put(p, end, h.rms_px);
+  p = put(p, end, h.pose.x);
+  p = put(p, end, h.pose.z);
+  p = put(p, end, h.pose.phi);
+  p = put(p, h.refusal ? h.refusal : "");
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }

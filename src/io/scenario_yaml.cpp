@@ -38,6 +38,11 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Source>> enumNames(sim::
   return {{"analytic", S::Analytic}, {"estimated", S::Estimated}};
 }
 
+std::vector<std::pair<std::string, sim::EpipolesConfig::Handover>> enumNames(sim::EpipolesConfig::Handover) {
+  using H = sim::EpipolesConfig::Handover;
+  return {{"off", H::Off}, {"resection", H::Resection}};
+}
+
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
   using I = sim::OutputConfig::Images;
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
@@ -135,12 +140,19 @@ struct Codec<E, std::enable_if_t<std::is_enum_v<E>>> {
   }
 };
 
+/// `a|b|c` of \p names, for descriptions.
+std::string choices(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : "|") + name;
+  return text;
+}
+
 /// `a|b|c` of the names of enum E, for descriptions.
 template <class E>
 std::string choices() {
-  std::string text;
-  for (const auto& entry : enumNames(E{})) text += (text.empty() ? "" : "|") + entry.first;
-  return text;
+  std::vector<std::string> names;
+  for (const auto& entry : enumNames(E{})) names.push_back(entry.first);
+  return choices(names);
 }
 
 // ---------------------------------------------------------------------------
@@ -207,6 +219,7 @@ KeyDef estimatorKey(std::string name, Access access, std::string unit, std::stri
   return def;
 }
 using Images = sim::OutputConfig::Images;
+using Handover = sim::EpipolesConfig::Handover;
 using ImageFormat = sim::OutputConfig::ImageFormat;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
@@ -229,7 +242,7 @@ std::vector<KeyDef> keyTable() {
 
     key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
     estimatorKey("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, "-", "estimator of estimated epipoles: "),
-    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
+    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators (planar_ransac: Sampson distance), ~3 sigma, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.estimator.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.estimator.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
     key("epipoles.degenerate_frames_to_stop", [](auto& s) -> auto& { return s.epipoles.degenerate_frames_to_stop; }, "1", "this many consecutive degenerate frames (no parallax: goal reached) end the servo, law `stop`, >= 1"),
@@ -237,7 +250,11 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.min_parallax_px", [](auto& s) -> auto& { return s.epipoles.estimator.min_parallax_px; }, "px", "an estimate is degenerate (refused) when a homography fits within this RMS, >= 0"),
     key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.estimator.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
-    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.refit_threshold_px; }, "px", "robust F estimators (not planar_ransac): re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.handover", [](auto& s) -> auto& { return s.epipoles.handover; }, "-", "near-goal hand-over of the measurement: " + choices<Handover>() + " (resection: epipoles from the current camera resected against the scene triangulated from the pair (initial, target); README, Near the goal)"),
+    key("epipoles.handover_distance", [](auto& s) -> auto& { return s.epipoles.handover_distance; }, "1", "hand over when the resected distance to the target is below this many initial distances (or the epipolar estimate has no parallax); back above twice it; in (0, 1]"),
+    key("epipoles.resection_threshold_px", [](auto& s) -> auto& { return s.epipoles.resection_threshold_px; }, "px", "resection inlier threshold on the reprojection error (3/4 of it: the reconstruction's Sampson distance); ~2-3 x 2 sigma at the goal; > 0"),
+    key("epipoles.resection_max_rms_px", [](auto& s) -> auto& { return s.epipoles.resection_max_rms_px; }, "px", "refuse a resection whose inliers' RMS reprojection error exceeds this (sigma gives ~2 sigma at the goal), > 0"),
 
     key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper; pbvs, the position-based baseline (polar law on the relative pose)"),
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),

@@ -35,6 +35,10 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["view_lost_s"] = s.min_visible >= 0 ? nlohmann::ordered_json(s.view_lost_s) : nlohmann::ordered_json();
   j["path_length_m"] = s.path_length_m;
   j["settle_time_s"] = s.settle_time_s >= 0.0 ? nlohmann::ordered_json(s.settle_time_s) : nlohmann::ordered_json();
+  j["handover"] = s.handover;
+  j["handover_start_s"] =
+      s.handover_start_s >= 0.0 ? nlohmann::ordered_json(s.handover_start_s) : nlohmann::ordered_json();
+  j["resection_rows"] = s.resection_rows;
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
   nlohmann::ordered_json faults;

@@ -46,6 +46,10 @@ void RunStatistics::add(const StepRecord& r) {
   }
   if (r.third_view.step == control::Step::Depth && s_.depth_step_start_s < 0.0) s_.depth_step_start_s = r.t;
   if (r.third_view.step == control::Step::DepthUnobservable) s_.depth_correction = "unobservable";
+  if (r.handover.used && r.step > 0) {
+    ++s_.resection_rows;
+    if (s_.handover_start_s < 0.0) s_.handover_start_s = r.t;
+  }
   if (r.t <= T_ && r.measurement_valid) {
     sum_c_ += r.sc * r.sc;
     sum_t_ += r.st * r.st;
@@ -65,6 +69,9 @@ RunSummary RunStatistics::finish() const {
   else if (std::string(out.depth_correction) != "unobservable") out.depth_correction = "not_started";
   out.view_lost_s = static_cast<double>(lost_rows_) * dt_;
   out.settle_time_s = settle_;
+  if (!handover_enabled_) out.handover = "off";
+  else if (!handover_ready_) out.handover = "unavailable";
+  else out.handover = out.resection_rows > 0 ? "used" : "not_used";
   if (n_track_ > 0) {
     out.mse_xi_c_px2 = sum_c_ / static_cast<double>(n_track_);
     out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);

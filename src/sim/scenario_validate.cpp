@@ -74,6 +74,12 @@ void EpipolesConfig::validate() const {
                          " (eight correspondences at least)");
   common::requireAtLeast(degenerate_frames_to_stop, 1, "EpipolesConfig::degenerate_frames_to_stop");
   common::requirePositive(rotation_tolerance, "EpipolesConfig::rotation_tolerance");
+  common::requireFinite(handover_distance, "EpipolesConfig::handover_distance");
+  if (!(handover_distance > 0.0 && handover_distance <= 1.0))
+    throw ConfigError(&handover_distance, "EpipolesConfig::handover_distance",
+                      "expected a number in (0, 1], got " + show(handover_distance));
+  common::requirePositive(resection_threshold_px, "EpipolesConfig::resection_threshold_px");
+  common::requirePositive(resection_max_rms_px, "EpipolesConfig::resection_max_rms_px");
 }
 
 void ControllerConfig::validate() const {

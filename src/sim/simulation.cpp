@@ -1,5 +1,6 @@
 #include "episervo/sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,7 +16,12 @@ namespace sim {
 control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   control::EpipolarSmcParams p = sc.controller.smc;
   p.alpha_x = sc.believedAlphaX();
-  p.control_period = sc.sim.dt_s;
+  // The boundary layers keep the discrete loop gain at most 1 per measurement update: with
+  // measurements in camera frames (estimated epipoles, or frame faults) a new one arrives every camera
+  // period, and the command computed from it is held that long (at 30 Hz and dt = 10 ms, a terminal
+  // layer sized for dt gave a loop gain of 3.3 per frame: a +-0.5 deg limit cycle of the heading).
+  const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
+  p.control_period = framed ? std::max(sc.sim.dt_s, 1.0 / sc.camera.rate_hz) : sc.sim.dt_s;
   p.fov_half_width = 0.5 * sc.camera.image_size_px[0];
   return p;
 }
@@ -64,8 +70,9 @@ bool Simulation::measure(long k) {
   source_->measure(pose_, measurement_, estimate_, faults_.get());
   // Degenerate and nothing else: a model that does not fit its own points (outliers) says
   // nothing about the parallax, and a rotation-only frame measured the heading.
-  const bool refused_degenerate =
-      (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual));
+  // A frame the hand-over measured from the resected pose is not refused.
+  const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) &&
+                                  !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual | kFlagResection));
   // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
   if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
   // One component NaN, the valid flag untouched: the controller itself must refuse to act on it.
@@ -104,6 +111,7 @@ bool Simulation::step(StepRecord& r) {
   r.faults = frame_faults_;
   recordThirdView(state, r);
   r.visible = visibility_ ? visibility_->count(pose_) : -1;
+  if (const ResectionHandover* h = source_->handover()) r.handover = h->record();
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
@@ -129,6 +137,7 @@ RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observe
                       scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
   stats.setDepthCorrection(scenario_.controller.smc.depth_correction);
   stats.setVisibility(scenario_.epipoles.estimator.min_points, scenario_.sim.dt_s);
+  stats.setHandover(source_->handover() != nullptr, source_->handover() && source_->handover()->ready());
   StepRecord r;
   while (step(r)) {
     stats.add(r);

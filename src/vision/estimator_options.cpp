@@ -2,6 +2,7 @@
 /// \brief The estimator's options: the names of the methods (the registry's) and of the decisions,
 /// and validate() (no OpenCV here).
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>

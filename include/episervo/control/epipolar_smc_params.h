@@ -22,7 +22,7 @@ struct EpipolarSmcParams : DecouplingGains {
   double N = 0.4;                     ///< (15) [rad/s], > 0
   double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
   double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
-  double control_period = 0.01;       ///< Delta t [s], > 0
+  double control_period = 0.01;       ///< Delta t [s], > 0: the period of the measurement updates (the control period, or the camera period when they come in frames), which the boundary layers are sized for
   bool depth_correction = false;      ///< enable step 2 (depth from the third view)
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z

@@ -42,8 +42,12 @@ struct EpipoleMeasurement {
   /// only the rotation to the target view is known, as `phi` (from the infinite homography).
   /// The task then enters the terminal phase and turns in place to phi = 0.
   bool rotation_only = false;
-  double phi = 0.0;              ///< with rotation_only: heading relative to the target view [rad]
+  double phi = 0.0;              ///< with rotation_only or heading_measured: heading relative to the target view [rad]
   ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
+  /// The heading is measured (the near-goal hand-over's resected pose, sim/resection_handover.h): the
+  /// terminal rotation then turns on alpha_x tan(phi), as for a rotation-only measurement, instead of on
+  /// its proxy e_cx - e_tx (equal to first order, whose noise grows as the robot nears the target's plane).
+  bool heading_measured = false;
   /// The correspondences of the frame (estimated source: current[i] and target[i] are the images
   /// of one landmark, absolute pixels, noise and outliers included), owned by the source and
   /// valid until its next frame; nullptr with the analytic source.

@@ -25,6 +25,8 @@
 namespace episervo {
 namespace sim {
 
+class ResectionHandover;
+
 class MeasurementSource {
 public:
   virtual ~MeasurementSource() = default;
@@ -40,6 +42,8 @@ public:
   virtual const vision::Correspondences* lastCorrespondences() const { return nullptr; }
   /// The estimator's statistics of the pair (current, initial) of the last frame (step 2); nullptr if not estimated.
   virtual const EstimateRecord* lastThirdViewRecord() const { return nullptr; }
+  /// The near-goal hand-over (sim/resection_handover.h); nullptr when the source has none.
+  virtual const ResectionHandover* handover() const { return nullptr; }
 };
 
 /// The source `epipoles.source` of \p scenario names; \p scene (kept by reference: it must outlive

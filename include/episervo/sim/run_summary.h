@@ -41,6 +41,12 @@ struct RunSummary {
   /// First time from which |x| <= sim.converged_x_m and |phi| <= sim.converged_phi_deg hold to the end [s];
   /// -1 if they do not hold at the last row.
   double settle_time_s = -1.0;
+  /// Near-goal hand-over: "off" (not asked), "unavailable" (the reconstruction of the pair (initial,
+  /// target) was refused: the run is the epipolar one), "not_used" (no frame after t = 0 was measured
+  /// from the resection) or "used".
+  const char* handover = "off";
+  double handover_start_s = -1.0;  ///< first time after t = 0 a measurement came from the resection [s]; -1 if none
+  long resection_rows = 0;         ///< rows whose measurement came from the resection (t > 0)
 };
 
 /// Accumulates a RunSummary from StepRecords.
@@ -74,6 +80,14 @@ public:
     min_points_ = min_points;
     dt_ = dt;
   }
+  /// Whether the run asked for the hand-over, and whether its reconstruction was accepted.
+  void setHandover(bool enabled, bool ready) {
+    handover_enabled_ = enabled;
+    handover_ready_ = ready;
+  }
+
+private:
+  bool handover_enabled_ = false, handover_ready_ = false;
 };
 
 }  // namespace sim

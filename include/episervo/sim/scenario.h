@@ -51,12 +51,19 @@ struct CameraConfig {
 
 struct EpipolesConfig {
   enum class Source { Analytic, Estimated };
+  enum class Handover { Off, Resection };
   Source source = Source::Analytic;   ///< `analytic` (eq. 5) or `estimated` (from image points)
   /// `epipoles.estimator` (the method) and the estimator's keys `epipoles.ransac_threshold_px`, ...
   /// (the members it has no key for keep their defaults).
   vision::EstimatorOptions estimator;
   int degenerate_frames_to_stop = 3;  ///< this many consecutive degenerate frames end the servo (law `stop`), >= 1
   double rotation_tolerance = 0.1;    ///< a degenerate frame whose homography is this close to a rotation measures the heading, > 0
+  /// Near-goal hand-over of the measurement (sim/resection_handover.h): `off`, or `resection` (epipoles
+  /// from the current camera resected against the scene triangulated from the pair (initial, target)).
+  Handover handover = Handover::Off;
+  double handover_distance = 0.2;       ///< hand over below this resected distance [initial distances], in (0, 1]
+  double resection_threshold_px = 4.0;  ///< resection inlier threshold (reprojection error) [px]; 3/4 of it for the reconstruction's Sampson distance; > 0
+  double resection_max_rms_px = 3.0;    ///< refuse a resection whose inliers' RMS reprojection error exceeds this [px], > 0
   void validate() const;
 };
 

@@ -37,6 +37,18 @@ struct ThirdViewRecord {
   const char* refusal = "";              ///< estimated source: its refusal, "" when accepted
 };
 
+/// What the near-goal hand-over did at a frame (sim/resection_handover.h; log columns `handover`,
+/// `resection_*`). Held between frames, like EstimateRecord.
+struct HandoverRecord {
+  bool used = false;         ///< this frame's measurement came from the resected pose
+  bool active = false;       ///< the hand-over state after this frame
+  bool valid = false;        ///< the resection was accepted
+  int inliers = 0;           ///< its inliers
+  double rms_px = -1.0;      ///< their RMS reprojection error [px]; -1: not computed
+  geometry::Pose2 pose;      ///< the last accepted resected pose [initial distances, initial distances, rad]
+  const char* refusal = "";  ///< the resection's refusal, "" when accepted or not attempted
+};
+
 struct StepRecord {
   long step = 0;                 ///< control period index, from 0
   double t = 0.0;                ///< time [s]
@@ -57,6 +69,7 @@ struct StepRecord {
   /// Scene landmarks inside the current image at the true pose (sim/visibility.h), whatever the
   /// epipole source; -1 for a run without a scene.
   int visible = -1;
+  HandoverRecord handover;       ///< near-goal hand-over (estimated source with `epipoles.handover: resection`)
 };
 
 }  // namespace sim

@@ -52,8 +52,11 @@ namespace vision {
 /// all points, not robust; computed in double precision here when `refine`), "fm_ransac"
 /// (FM_RANSAC: 7-point RANSAC; OpenCV runs LMedS below 15 points), "usac_magsac" (USAC_MAGSAC:
 /// MAGSAC++), "usac_accurate" (USAC_ACCURATE: GC-RANSAC with local optimisation), "essential"
-/// (cv::findEssentialMat, 5-point RANSAC with K; F = K^-T E K^-1). A method is a strategy in
-/// src/vision/estimators/ registered by name there.
+/// (cv::findEssentialMat, 5-point RANSAC with K; F = K^-T E K^-1), "planar" (planar motion,
+/// F = [[0, a, 0], [b, 0, c], [0, d, 0]] about the principal point: linear fit of its 4 entries on all
+/// points, not robust; Sampson refinement when `refine`), "planar_ransac" (the same model: 3-point
+/// RANSAC, local optimisation, inliers in front of both cameras, Sampson refinement; planar_fundamental.h).
+/// A method is a strategy in src/vision/estimators/ registered by name there.
 std::vector<std::string> estimatorNames();
 
 /// How the per-frame decisions (degeneracy, branch) are computed; both decide the same (tested).
@@ -74,7 +77,8 @@ struct EstimatorOptions {
   Decisions decisions = Decisions::Fast;  ///< how the degeneracy test's homography and the cheirality are computed
   /// Robust methods: inlier threshold [px], > 0: the distance of a point to its epipolar line
   /// (FM_RANSAC: the larger of the two images' distances; also used to classify inliers when
-  /// OpenCV falls back to LMedS below 15 points). Take about 2.5 to 3 sigma of the pixel noise.
+  /// OpenCV falls back to LMedS below 15 points; planar_ransac: the Sampson distance). Take about
+  /// 2.5 to 3 sigma of the pixel noise.
   double ransac_threshold_px = 1.0;
   double confidence = 0.999;         ///< robust methods: RANSAC confidence, in (0, 1)
   int max_iterations = 1000;         ///< robust methods: iteration cap, > 0
@@ -85,6 +89,8 @@ struct EstimatorOptions {
   /// OpenCV's fundamental-matrix code works on single-precision points, and FM_RANSAC and
   /// findEssentialMat return a minimal-sample solution without a final fit, so this improves
   /// both the noise-free precision (to ~1e-8 px) and the accuracy under noise.
+  /// planar, planar_ransac: minimise the Sampson distance of the inliers (refinePlanarSampson) after the
+  /// linear fit or RANSAC; false: the linear fit (planar) or the local optimisation's model (planar_ransac).
   bool refine = true;
   /// Degeneracy, absolute floor: refuse when the best homography explains the inliers within
   /// this RMS Sampson distance [px] (no usable parallax even without noise: pure rotation,
@@ -120,6 +126,7 @@ struct EstimatorOptions {
   /// camera, and fit F again (8-point) each time; the inliers, the degeneracy test and the
   /// branch then use the final set. Take about 3 sigma of the pixel noise (a correspondence's
   /// Sampson distance has the standard deviation of one pixel coordinate). 0: the method's mask. >= 0.
+  /// Not used by planar_ransac, which classifies every point against its final model itself.
   double refit_threshold_px = 0.0;
 
   /// \throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first offending member.

@@ -21,7 +21,7 @@
 #include <memory>
 #include <vector>
 
-#include "../two_view.h"
+#include "two_view.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
-#include "../two_view.h"
+#include "two_view.h"
 
 namespace episervo {
 namespace vision {

@@ -13,11 +13,14 @@ std::unique_ptr<ModelEstimator> makeFmRansac(const EstimatorOptions&);      // f
 std::unique_ptr<ModelEstimator> makeUsacMagsac(const EstimatorOptions&);    // usac.cpp
 std::unique_ptr<ModelEstimator> makeUsacAccurate(const EstimatorOptions&);  // usac.cpp
 std::unique_ptr<ModelEstimator> makeEssential(const EstimatorOptions&);     // essential.cpp
+std::unique_ptr<ModelEstimator> makePlanar(const EstimatorOptions&);        // planar.cpp
+std::unique_ptr<ModelEstimator> makePlanarRansac(const EstimatorOptions&);  // planar.cpp
 
 const std::vector<Registration>& registry() {
   static const std::vector<Registration> table = {
       {"fm_8point", makeFm8Point},         {"fm_ransac", makeFmRansac},  {"usac_magsac", makeUsacMagsac},
-      {"usac_accurate", makeUsacAccurate}, {"essential", makeEssential},
+      {"usac_accurate", makeUsacAccurate}, {"essential", makeEssential},  {"planar", makePlanar},
+      {"planar_ransac", makePlanarRansac},
   };
   return table;
 }

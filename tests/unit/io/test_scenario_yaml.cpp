@@ -93,6 +93,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.epipoles.rotation_tolerance, b.epipoles.rotation_tolerance);
   EXPECT_EQ(a.epipoles.estimator.refit_threshold_px, b.epipoles.estimator.refit_threshold_px);
   EXPECT_EQ(a.epipoles.estimator.max_sampson_rms_px, b.epipoles.estimator.max_sampson_rms_px);
+  EXPECT_EQ(a.epipoles.handover, b.epipoles.handover);
+  EXPECT_EQ(a.epipoles.handover_distance, b.epipoles.handover_distance);
+  EXPECT_EQ(a.epipoles.resection_threshold_px, b.epipoles.resection_threshold_px);
+  EXPECT_EQ(a.epipoles.resection_max_rms_px, b.epipoles.resection_max_rms_px);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
   EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
@@ -177,7 +181,7 @@ const BadCase kBadScenarios[] = {
   {"inf_in_list.yaml",                 "robot.initial_pose[1]", 5, "infinity is not allowed"},
   {"list_wrong_length.yaml",           "robot.initial_pose",    3, "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
   {"bad_enum.yaml",                    "epipoles.source",       3, "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
-  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential"},
+  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential|planar|planar_ransac"},
   {"syntax_error.yaml",                "",                      4, "invalid YAML"},
   {"not_a_map.yaml",                   "",                      2, "expected a map of scenario keys"},
   {"two_documents.yaml",               "",                      4, "expected one YAML document"},
@@ -361,8 +365,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 27 (3 of them pbvs) + sim 6 + output 5 + faults 11
-  EXPECT_EQ(docs.size(), 71u);
+  // name, scene + robot 3 + camera 6 + epipoles 15 + controller 27 (3 of them pbvs) + sim 6 + output 5 + faults 11
+  EXPECT_EQ(docs.size(), 75u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
