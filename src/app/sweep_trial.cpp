@@ -29,7 +29,7 @@ constexpr const char* kSeedKey = "sim.seed";
 /// The sweep-file entry an InputError from a trial's overrides belongs to, if any.
 InputError attribute(const io::SweepDefinition& sweep, const SweepTrial& trial, const InputError& e) {
   const std::string prefix = "trial " + std::to_string(trial.id) + ": ";
-  if (e.file() == "--set") {
+  if (io::isOverrideOrigin(e.file())) {
     const auto matches = [&](const std::string& key) {
       return e.key() == key || (e.key().size() > key.size() && e.key().compare(0, key.size() + 1, key + ".") == 0);
     };
@@ -200,7 +200,7 @@ SweepShard parseShard(const std::string& text) {
   SweepShard shard;
   if (slash == std::string::npos || !parseUnsigned(text.substr(0, slash), shard.index) ||
       !parseUnsigned(text.substr(slash + 1), shard.count) || shard.count == 0 || shard.index >= shard.count) {
-    throw io::InputError("--shard", 0, "--shard", "expected I/N with 0 <= I < N (e.g. 0/4), got `" + text + "`");
+    throw io::InputError("--shard", 0, "", "expected I/N with 0 <= I < N (e.g. 0/4), got `" + text + "`");
   }
   return shard;
 }
@@ -214,7 +214,7 @@ std::optional<SweepShard> shardFromEnvironment() {
   const bool ok = parseUnsigned(id, i) && parseUnsigned(count, n) && (!min || !*min || parseUnsigned(min, m)) &&
                   n > 0 && i >= m && i - m < n;
   if (!ok) {
-    throw io::InputError("SLURM_ARRAY_TASK_ID", 0, "SLURM_ARRAY_TASK_ID",
+    throw io::InputError("SLURM_ARRAY_TASK_ID", 0, "",
                          std::string("cannot make a shard from SLURM_ARRAY_TASK_ID=") + id +
                              ", SLURM_ARRAY_TASK_MIN=" + (min ? min : "(unset)") + ", SLURM_ARRAY_TASK_COUNT=" + count +
                              " (use --array=0-(N-1) with step 1, or pass --shard I/N)");

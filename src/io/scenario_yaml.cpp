@@ -256,7 +256,6 @@ std::vector<KeyDef> keyTable() {
 // ---------------------------------------------------------------------------
 // Loading.
 
-constexpr const char* kSetFile = "--set";
 
 /// Where a key got its value.
 struct Origin {
@@ -311,7 +310,7 @@ public:
       const Location at = where.child(entry.key, entry.key_line);
       if (const KeyDef* def = find(at.key)) {
         const auto previous = origins_.find(at.key);
-        if (previous != origins_.end() && previous->second.file == at.file && at.file != kSetFile) {
+        if (previous != origins_.end() && previous->second.file == at.file && !isOverrideOrigin(at.file)) {
           fail(at, "duplicate key (first given on line " + std::to_string(previous->second.line) + ")");
         }
         def->read(scenario_, entry.value, at);
@@ -326,24 +325,24 @@ public:
     }
   }
 
-  /// Applies one `KEY=VALUE` override.
+  /// Applies one `KEY=VALUE` override; its errors, and the keys it sets, are
+  /// located at
+  /// `--set KEY=VALUE` (overrideOrigin()).
   void applyOverride(const std::string& text) {
+    const std::string origin = overrideOrigin(text);
     const auto equals = text.find('=');
-    if (equals == std::string::npos) {
-      throw InputError(kSetFile, 0, trim(text), "expected KEY=VALUE, got `" + text + "`");
-    }
+    if (equals == std::string::npos) throw InputError(origin, 0, "", "expected KEY=VALUE");
     const std::string name = trim(text.substr(0, equals));
-    if (name.empty()) throw InputError(kSetFile, 0, "", "expected KEY=VALUE with a dotted key, got `" + text + "`");
-    const std::string context = " (in `--set " + text + "`)";
+    if (name.empty()) throw InputError(origin, 0, "", "expected KEY=VALUE with a dotted key");
     try {
-      YamlValue value = parseYamlString(text.substr(equals + 1), kSetFile);
+      YamlValue value = parseYamlString(text.substr(equals + 1), origin);
       forgetLines(value);
       YamlValue root;
       root.kind = YamlValue::Kind::Map;
       root.entries.push_back(YamlEntry{name, 0, std::move(value)});
-      apply(root, Location{kSetFile, "", 0});
+      apply(root, Location{origin, "", 0});
     } catch (const InputError& e) {
-      throw InputError(kSetFile, 0, e.key().empty() ? name : e.key(), e.message() + context);
+      throw InputError(origin, 0, e.key().empty() ? name : e.key(), e.message());
     }
   }
 
@@ -410,7 +409,7 @@ sim::Scenario loadScenario(const std::string& path, const std::vector<std::strin
 
   for (const auto& text : overrides) builder.applyOverride(text);
   const Origin* scene_origin = sceneSetBy();
-  if (scene_origin != nullptr && scene_origin->file == kSetFile && !scenario.scene.empty()) {
+  if (scene_origin != nullptr && isOverrideOrigin(scene_origin->file) && !scenario.scene.empty()) {
     scenario.scene = resolvePath(scenario.scene, fs::current_path().string());
   }
   if (!scenario.scene.empty()) {

@@ -105,7 +105,7 @@ void probe(const SweepDefinition& sweep, const SweepVariable& var, const std::st
     (void)loadScenario(sweep.base, overrides);
   } catch (const InputError& e) {
     const std::string key = "vary." + var.key + "." + what;
-    if (e.file() == "--set" && e.key() == var.key) throw InputError(sweep.file, line, key, e.message() + hint);
+    if (isOverrideOrigin(e.file()) && e.key() == var.key) throw InputError(sweep.file, line, key, e.message() + hint);
     throw InputError(sweep.file, line, key, "with `" + var.key + "=" + value + "`: " + e.what() + hint);
   }
 }
@@ -277,7 +277,7 @@ std::string probeBase(const SweepDefinition& sweep) {
   try {
     return fnv1a64Hex(resolvedScenarioYaml(loadScenario(sweep.base, setOverrides(sweep))));
   } catch (const InputError& e) {
-    if (e.file() == "--set") {
+    if (isOverrideOrigin(e.file())) {
       for (const auto& s : sweep.set) {
         if (e.key() == s.key) throw InputError(sweep.file, s.line, "set." + s.key, e.message());
       }

@@ -48,7 +48,7 @@ std::string oneLine(const std::string& text) {
 }
 
 std::string formatWhat(const std::string& file, int line, const std::string& key, const std::string& message) {
-  std::string what = oneLine(file) + ":" + std::to_string(line) + ": ";
+  std::string what = locationPrefix(file, line);
   if (!key.empty()) what += oneLine(key) + ": ";
   return what + oneLine(message);
 }
@@ -258,6 +258,13 @@ void expectListOf(const YamlValue& value, const Location& where, std::size_t cou
 
 }  // namespace
 
+std::string locationPrefix(const std::string& file, int line) {
+  return oneLine(file) + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
+}
+
+std::string overrideOrigin(const std::string& text) { return "--set " + text; }
+
+bool isOverrideOrigin(const std::string& file) { return file == "--set" || file.rfind("--set ", 0) == 0; }
 InputError::InputError(std::string file, int line, std::string key, std::string message)
     : std::runtime_error(formatWhat(file, line, key, message)),
       file_(std::move(file)),

@@ -91,10 +91,12 @@ std::string checkMessage(const io::InputError& e, const std::vector<std::string>
     const auto c = static_cast<unsigned char>(ch);
     if (c < 0x20 || c == 0x7f) return "the message is not one printable line: " + io::quoteString(what);
   }
-  if (std::find(files.begin(), files.end(), e.file()) == files.end()) {
+  const bool override_origin =
+      io::isOverrideOrigin(e.file()) && std::find(files.begin(), files.end(), "--set") != files.end();
+  if (!override_origin && std::find(files.begin(), files.end(), e.file()) == files.end()) {
     return "the message names the file " + io::quoteString(e.file()) + ": " + what;
   }
-  const std::string prefix = e.file() + ":" + std::to_string(e.line()) + ": ";
+  const std::string prefix = io::locationPrefix(e.file(), e.line());
   if (what.compare(0, prefix.size(), prefix) != 0) return "the message does not start with FILE:LINE: " + what;
   if (e.line() < 0 || e.line() > max_line) {
     return "the message names line " + std::to_string(e.line()) + " of a " + std::to_string(max_line) +
@@ -248,9 +250,10 @@ Result checkOverrides(const std::string& text) {
     result.violation = checkLoadedScenario(scenario);
   } catch (const io::InputError& e) {
     result.message = e.what();
-    // Errors in an override are reported at `--set`, line 0; validate() errors of keys
-    // the base file set are reported at the base file.
-    result.violation = checkMessage(e, {"--set", path}, e.file() == "--set" ? 0 : lineCount(kBaseScenario));
+    // Errors in an override are reported at the override (`--set KEY=VALUE`),
+    // line 0; validate() errors of keys the base file set are reported at the
+    // base file.
+    result.violation = checkMessage(e, {"--set", path}, io::isOverrideOrigin(e.file()) ? 0 : lineCount(kBaseScenario));
   } catch (const std::exception& e) {
     result.violation = std::string("not an InputError: ") + e.what();
   } catch (...) {

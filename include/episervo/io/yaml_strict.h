@@ -26,9 +26,11 @@ namespace io {
 ///
 /// what() is `FILE:LINE: KEY: MESSAGE`, for example
 /// `fig2.yaml:12: controller.Th_rad: expected a number in (0, pi/2), got 2`.
-/// LINE is 1-based, 0 when unknown (a `--set` override, a default value, a
-/// missing file). When there is no key (a YAML syntax error, a missing file)
-/// the `KEY: ` part is left out: `FILE:LINE: MESSAGE`.
+/// LINE is 1-based; when it is unknown (line 0: a `--set` override, a default
+/// value, a missing file, a command-line option) the `:LINE` part is left out:
+/// `FILE: KEY: MESSAGE`. When there is no key (a YAML syntax error, a missing
+/// file) the `KEY: ` part is left out. For an override, FILE is the override
+/// itself, `--set KEY=VALUE` (overrideOrigin()).
 class InputError : public std::runtime_error {
 public:
   /// \param file     the file name as the user gave it, or `--set` for an override
@@ -49,6 +51,17 @@ private:
   std::string message_;
 };
 
+/// The start of InputError::what() for \p file and \p line: `FILE:LINE: `, or
+/// `FILE: ` for line 0 (control characters escaped, as in what()).
+std::string locationPrefix(const std::string& file, int line);
+
+/// The FILE of an error about the override `--set TEXT`: `--set TEXT`.
+std::string overrideOrigin(const std::string& text);
+
+/// True when \p file names a `--set` override (overrideOrigin(), or `--set`
+/// alone).
+bool isOverrideOrigin(const std::string& file);
+
 struct YamlEntry;
 
 /// One node of a parsed YAML document, stripped of yaml-cpp types.
@@ -56,7 +69,8 @@ struct YamlValue {
   enum class Kind { Null, Scalar, Sequence, Map };
   Kind kind = Kind::Null;
   std::string scalar;              ///< Kind::Scalar: the text as written (without quotes)
-  bool plain = true;               ///< Kind::Scalar: false if quoted, a block scalar or tagged: always a string
+  bool plain = true;               ///< Kind::Scalar: false if quoted, a block scalar or
+                                   ///< tagged: always a string
   int line = 0;                    ///< 1-based line where the node starts, 0 if unknown
   std::vector<YamlValue> items;    ///< Kind::Sequence: the items, in order
   std::vector<YamlEntry> entries;  ///< Kind::Map: the entries in file order; keys are unique

@@ -137,7 +137,8 @@ TEST_P(BadScenario, IsRefusedWithKeyAndLine) {
   EXPECT_EQ(e.key(), c.key);
   EXPECT_EQ(e.line(), c.line);
   EXPECT_NE(e.message().find(c.contains), std::string::npos) << e.what();
-  const std::string location = path + ":" + std::to_string(c.line) + ": " + (e.key().empty() ? "" : e.key() + ": ");
+  // `FILE:LINE: `, or `FILE: ` when there is no line (a default value's error).
+  const std::string location = io::locationPrefix(path, c.line) + (e.key().empty() ? "" : e.key() + ": ");
   EXPECT_EQ(std::string(e.what()), location + e.message());
 }
 
@@ -467,18 +468,19 @@ class BadOverrides : public testing::TestWithParam<BadOverride> {};
 TEST_P(BadOverrides, AreRefusedAtSet) {
   const BadOverride& c = GetParam();
   const InputError e = errorOf([&] { io::loadScenario(dataPath("good/scenario_minimal.yaml"), {c.text}); });
-  EXPECT_EQ(e.file(), "--set");
+  // Located at the override itself: `--set TEXT: KEY: MESSAGE` (no line).
+  EXPECT_EQ(e.file(), std::string("--set ") + c.text);
   EXPECT_EQ(e.line(), 0);
   EXPECT_EQ(e.key(), c.key);
   EXPECT_NE(e.message().find(c.contains), std::string::npos) << e.what();
-  EXPECT_EQ(std::string(e.what()).rfind("--set:0: ", 0), 0u) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind(io::locationPrefix(std::string("--set ") + c.text, 0), 0), 0u) << e.what();
 }
 
 // clang-format off
 const BadOverride kBadOverrides[] = {
   {"robot.max_v=1",                "robot.max_v",           "unknown key; did you mean `robot.max_v_mps`?"},
   {"nosuchkey=1",                  "nosuchkey",             "unknown key"},
-  {"camera.noise_px",              "camera.noise_px",       "expected KEY=VALUE"},
+  {"camera.noise_px",              "",                      "expected KEY=VALUE"},
   {"=5",                           "",                      "expected KEY=VALUE"},
   {"camera.noise_px=abc",          "camera.noise_px",       "expected a number, got \"abc\""},
   {"camera.noise_px=",             "camera.noise_px",       "expected a number, got nothing"},
@@ -501,7 +503,9 @@ INSTANTIATE_TEST_SUITE_P(Set, BadOverrides, testing::ValuesIn(kBadOverrides));
 
 TEST(Overrides, MessageQuotesTheOverride) {
   const InputError e = errorOf([] { io::loadScenario(dataPath("good/scenario_minimal.yaml"), {"robot.max_v=1"}); });
-  EXPECT_NE(e.message().find("--set robot.max_v=1"), std::string::npos) << e.what();
+  // The override is the error's origin: what() starts with it, whole.
+  EXPECT_EQ(e.file(), "--set robot.max_v=1");
+  EXPECT_EQ(std::string(e.what()).rfind("--set robot.max_v=1: robot.max_v: ", 0), 0u) << e.what();
 }
 
 // ---------------------------------------------------------------------------

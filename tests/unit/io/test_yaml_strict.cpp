@@ -40,7 +40,12 @@ TEST(InputError, WhatIsFileLineKeyMessage) {
   EXPECT_EQ(e.key(), "controller.kc");
   EXPECT_EQ(e.message(), "expected a number > 0, got -1");
   const InputError no_key("b.yaml", 0, "", "no such file");
-  EXPECT_STREQ(no_key.what(), "b.yaml:0: no such file");
+  EXPECT_STREQ(no_key.what(), "b.yaml: no such file");  // no line: no `:0`
+  const InputError override_error(io::overrideOrigin("scene=x.yaml"), 0, "scene", "scene file not found");
+  EXPECT_STREQ(override_error.what(), "--set scene=x.yaml: scene: scene file not found");
+  EXPECT_TRUE(io::isOverrideOrigin(override_error.file()));
+  EXPECT_FALSE(io::isOverrideOrigin("settings.yaml"));
+  EXPECT_EQ(io::locationPrefix("a\nb.yaml", 3), "a\\nb.yaml:3: ");
 }
 
 TEST(ParseYaml, KeepsLinesAndOrder) {
