@@ -2,14 +2,25 @@
 # pool, plots (gnuplot), run images and video, the reproduce report. main.cpp is the executable's
 # (src/CMakeLists.txt).
 target_sources(episervo_app PRIVATE
-  exit_status.cpp atomic_output_dir.cpp run_folder.cpp progress.cpp worker_pool.cpp text_format.cpp
+  exit_status.cpp interrupt.cpp version.cpp atomic_output_dir.cpp run_folder.cpp progress.cpp worker_pool.cpp text_format.cpp
   run_command.cpp
   sweep_command.cpp sweep_trial.cpp sweep_results.cpp
   merge_command.cpp
   reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp
-  keys_command.cpp
+  keys_command.cpp plot_command.cpp
   plots.cpp gnuplot.cpp
   run_images.cpp)
 target_compile_definitions(episervo_app PRIVATE
   EPISERVO_PLOT_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/src/scripts"
   EPISERVO_REPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The version (app/version.h): the project's and the source tree's git commit, refreshed at every
+# build; version_info.h is rewritten only when its text changes.
+add_custom_target(episervo_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/version_info.h -P ${PROJECT_SOURCE_DIR}/src/scripts/version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/version_info.h
+  COMMENT "episervo version"
+  VERBATIM)
+add_dependencies(episervo_app episervo_version)
+target_include_directories(episervo_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

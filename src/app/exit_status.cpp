@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "episervo/app/interrupt.h"
 #include "episervo/io/yaml_strict.h"
 #include "episervo/sim/scenario.h"
 
@@ -11,6 +12,9 @@ namespace app {
 int withExitStatus(std::ostream& err, const std::function<int()>& body) {
   try {
     return body();
+  } catch (const Interrupted&) {
+    err << "episervo: interrupted\n";
+    return kExitInterrupted;
   } catch (const io::InputError& e) {
     err << "episervo: " << e.what() << "\n";
     return kExitBadInput;

@@ -5,11 +5,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/interrupt.h"
 #include "episervo/app/keys_command.h"
 #include "episervo/app/merge_command.h"
+#include "episervo/app/plot_command.h"
 #include "episervo/app/reproduce_command.h"
 #include "episervo/app/run_command.h"
 #include "episervo/app/sweep_command.h"
+#include "episervo/app/version.h"
 
 namespace {
 
@@ -91,17 +95,34 @@ struct ReproduceArguments {
   int execute() { return app::runReproduce(options, std::cout, std::cerr); }
 };
 
+struct PlotArguments {
+  app::PlotCommandOptions options;
+  CLI::App* command = nullptr;
+
+  explicit PlotArguments(CLI::App& cli) {
+    command = cli.add_subcommand("plot",
+                                 "Draw the figures of an existing run folder "
+                                 "into RUN_DIR/plots/ (gnuplot)");
+    command->add_option("RUN_DIR", options.run_dir, "run folder (holding log.csv)")->required();
+  }
+  int execute() { return app::plotRun(options, std::cout, std::cerr); }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  app::setCommandLine(argc, argv);
+  app::installInterruptHandlers();
   CLI::App cli{
       "episervo: epipolar visual servoing of differential-drive robots\n"
       "(commuted sliding-mode law of Becerra & Sagues)"};
+  cli.set_version_flag("--version", std::string("episervo ") + app::versionText());
   cli.require_subcommand(1);
   RunArguments run(cli);
   SweepArguments sweep(cli);
   MergeArguments merge(cli);
   ReproduceArguments reproduce(cli);
+  PlotArguments plot(cli);
   CLI::App* keys = cli.add_subcommand("keys", "Print every scenario key with its default, unit and meaning (Markdown)");
   try {
     cli.parse(argc, argv);
@@ -119,6 +140,7 @@ int main(int argc, char** argv) {
   if (*sweep.command) return sweep.execute();
   if (*merge.command) return merge.execute();
   if (*reproduce.command) return reproduce.execute();
+  if (*plot.command) return plot.execute();
   if (*keys) return app::printKeys(std::cout);
   return app::kExitBadInput;
 }

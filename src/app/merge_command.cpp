@@ -70,13 +70,13 @@ void requireAllTrials(const io::SweepDefinition& sweep, const Rows& rows) {
 
 int mergeSweeps(const MergeOptions& options, std::ostream& out, std::ostream& err) {
   return withExitStatus(err, [&]() -> int {
-    if (options.inputs.empty()) throw io::InputError("merge", 0, "DIR", "expected at least one sweep output directory");
-    if (options.out_dir.empty()) throw io::InputError("--out", 0, "--out", "expected --out DIR");
+    if (options.inputs.empty()) throw io::InputError("merge", 0, "", "expected at least one sweep output directory");
+    if (options.out_dir.empty()) throw io::InputError("--out", 0, "", "expected --out DIR");
     io::SweepDefinition sweep;
     Rows rows;
     collectRows(options.inputs, sweep, rows);
     requireAllTrials(sweep, rows);
-    AtomicOutputDir dir(options.out_dir);
+    AtomicOutputDir dir(options.out_dir, "merge");
     const SweepShard whole;
     io::writeTextFile(dir.file(kSweepJson), sweepFileText(sweep, whole));
     writeResults(dir.tempPath(), sweep, whole, rows);

@@ -20,6 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/interrupt.h"
 #include "episervo/io/log_csv.h"
 #include "episervo/io/scenario_yaml.h"
 #include "episervo/sim/scenario.h"
@@ -336,21 +338,6 @@ private:
   std::string path_;
 };
 
-/// Removes a directory on scope exit unless released.
-class RemoveOnFailure {
-public:
-  explicit RemoveOnFailure(std::string path) : path_(std::move(path)) {}
-  ~RemoveOnFailure() {
-    if (!path_.empty()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  void release() { path_.clear(); }
-
-private:
-  std::string path_;
-};
 
 /// Writes law_intervals.dat (the intervals shaded in the time plots).
 void writeLawIntervals(const fs::path& plots, const std::vector<Interval>& intervals) {
@@ -483,12 +470,11 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& options) {
   const RunData r = readRun(run_dir);
   const std::string script = findPlotScript("plot-run.gp", options);
 
-  const fs::path plots = fs::path(run_dir) / "plots";
+  // plots/ is a folder of its own, written atomically: a failure leaves an
+  // older plots/ as it was.
+  AtomicOutputDir folder((fs::path(run_dir) / "plots").string(), "plots", "RUN_DIR");
+  const fs::path plots = folder.tempPath();
   std::error_code ec;
-  fs::create_directories(plots, ec);
-  if (ec) throw std::runtime_error("plots: cannot create '" + plots.string() + "': " + ec.message());
-  RemoveOnFailure guard(plots.string());
-
   const std::vector<Interval> intervals = lawIntervals(r);
   writeLawIntervals(plots, intervals);
   Extent ext;
@@ -512,7 +498,8 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& options) {
   runGnuplot(options, script, runSettings(r, plots, series, stride, intervals.size(), every, frame, options),
              (plots / "gnuplot.log").string(), expected);
   if (stride > 1) fs::remove(series, ec);
-  guard.release();
+  throwIfInterrupted();
+  folder.commit();
 }
 
 void writeComparisonPlots(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,

@@ -12,10 +12,13 @@
 #include <sstream>
 #include <system_error>
 
+#include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/interrupt.h"
 #include "episervo/app/plots.h"
 #include "episervo/app/run_command.h"
 #include "episervo/app/worker_pool.h"
 #include "episervo/io/files.h"
+#include "episervo/io/yaml_strict.h"
 #include "reproduce_cases.h"
 #include "text_format.h"
 
@@ -32,25 +35,23 @@ namespace {
 
 /// Where the scenarios are read and the runs written.
 struct ReproducePaths {
-  fs::path scenarios, scene, dir, figures;
+  fs::path scenarios, scene;
+  fs::path dir, figures;  ///< the folder being written (AtomicOutputDir's
+                          ///< temporary) and its figures/
+  std::string final_dir;  ///< where it goes when complete
 };
 
-/// The source and output directories; an error message ("" when fine) for bad input.
-std::string preparePaths(const ReproduceOptions& options, ReproducePaths& p) {
+/// The source tree's scenarios and scene. \throws io::InputError
+/// (`--source-dir`) without them.
+void sourcePaths(const ReproduceOptions& options, ReproducePaths& p) {
   const std::string source = options.source_dir.empty() ? std::string(EPISERVO_REPRO_SOURCE_DIR) : options.source_dir;
   std::error_code ec;
   const fs::path src = fs::absolute(source.empty() ? fs::path(".") : fs::path(source), ec).lexically_normal();
   p.scenarios = src / "config" / "scenarios";
   p.scene = src / "scenes" / "default.yaml";
   if (!fs::is_directory(p.scenarios, ec))
-    return p.scenarios.string() + ": no such directory (give the source tree with --source-dir)";
-  if (options.out_dir.empty()) return "--out: empty output directory";
-  p.dir = fs::path(options.out_dir);
-  p.figures = p.dir / "figures";
-  fs::create_directories(p.dir / "runs", ec);
-  if (!ec) fs::create_directories(p.figures, ec);
-  if (ec) return options.out_dir + ": cannot create the output directory: " + ec.message();
-  return "";
+    throw io::InputError("--source-dir", 0, "",
+                         "'" + p.scenarios.string() + "': no such folder (give the source tree with --source-dir)");
 }
 
 /// Runs every case with `episervo run`; each run's output lines are printed whole.
@@ -68,6 +69,7 @@ void runCases(const ReproducePaths& p, Reproduction& r, std::ostream& out, std::
     std::ostringstream o, e;
     const auto t0 = std::chrono::steady_clock::now();
     res.status = runScenario(ro, o, e, &res.summary, &res.scenario);
+    if (res.status == kExitInterrupted) throw Interrupted{};  // the other workers' runs stop too
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.ran = res.status == kExitOk;
     if (res.ran && c.group != "depth" && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
@@ -75,8 +77,13 @@ void runCases(const ReproducePaths& p, Reproduction& r, std::ostream& out, std::
       res.status = kExitFailure;
     }
     std::lock_guard<std::mutex> lock(io_mutex);
-    out << "[" << c.name << "] " << o.str();
-    if (!o.str().empty() && o.str().back() != '\n') out << "\n";
+    // The run line names its folder where it will be once the whole
+    // reproduction is complete.
+    std::string line = o.str();
+    for (auto at = line.find(p.dir.string()); at != std::string::npos; at = line.find(p.dir.string(), at))
+      line.replace(at, p.dir.string().size(), p.final_dir);
+    out << "[" << c.name << "] " << line;
+    if (!line.empty() && line.back() != '\n') out << "\n";
     err << e.str();
     out.flush();
   });
@@ -129,43 +136,47 @@ bool figureFailure(const Reproduction& r) {
 }  // namespace
 
 int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostream& err) {
-  const auto t_start = std::chrono::steady_clock::now();
-  ReproducePaths paths;
-  const std::string bad_input = preparePaths(options, paths);
-  if (!bad_input.empty()) {
-    err << "episervo: reproduce: " << bad_input << "\n";
-    return kExitBadInput;
-  }
-  Reproduction r;
-  r.quick = options.quick;
-  r.cases = reproduceCases();
-  r.jobs = std::min<unsigned>(workerCount(options.jobs), static_cast<unsigned>(r.cases.size()));
-  runCases(paths, r, out, err);
-  drawFigures(paths, r, err);
-  r.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  int shown = 0;
-  const std::string report = reproduceReport(r, shown);
-  const fs::path report_path = paths.dir / "report.md";
-  try {
-    io::writeTextFileAtomically(report_path.string(), report);
-  } catch (const std::exception& e) {
-    err << "episervo: reproduce: " << e.what() << "\n";
-    return kExitFailure;
-  }
-  bool bad = false, failure = figureFailure(r);
-  int n_ok = 0;
-  for (const auto& res : r.results) {
-    if (res.status == kExitBadInput)
-      bad = true;
-    else if (res.status != kExitOk)
-      failure = true;
-    if (res.ran) ++n_ok;
-  }
-  out << "reproduce: " << n_ok << " of " << r.cases.size() << " runs, " << shown << " of 4 claims shown, "
-      << fixed(r.total_s, 1) << " s -> " << report_path.string() << "\n";
-  if (bad) return kExitBadInput;
-  return failure ? kExitFailure : kExitOk;
+  return withExitStatus(err, [&]() -> int {
+    const auto t_start = std::chrono::steady_clock::now();
+    ReproducePaths paths;
+    sourcePaths(options, paths);
+    if (options.out_dir.empty()) throw io::InputError("--out", 0, "", "empty output folder");
+    // The whole reproduction is one atomic folder: an error or an interruption
+    // leaves DIR as it was.
+    AtomicOutputDir folder(options.out_dir, "reproduce");
+    paths.dir = folder.tempPath();
+    paths.final_dir = folder.finalPath();
+    paths.figures = paths.dir / "figures";
+    std::error_code ec;
+    fs::create_directories(paths.dir / "runs", ec);
+    if (!ec) fs::create_directories(paths.figures, ec);
+    if (ec) throw std::runtime_error("cannot create the folders of '" + paths.dir.string() + "': " + ec.message());
+    Reproduction r;
+    r.quick = options.quick;
+    r.cases = reproduceCases();
+    r.jobs = std::min<unsigned>(workerCount(options.jobs), static_cast<unsigned>(r.cases.size()));
+    runCases(paths, r, out, err);
+    drawFigures(paths, r, err);
+    throwIfInterrupted();
+    r.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    int shown = 0;
+    const std::string report = reproduceReport(r, shown);
+    io::writeTextFile((paths.dir / "report.md").string(), report);
+    bool bad = false, failure = figureFailure(r);
+    int n_ok = 0;
+    for (const auto& res : r.results) {
+      if (res.status == kExitBadInput)
+        bad = true;
+      else if (res.status != kExitOk)
+        failure = true;
+      if (res.ran) ++n_ok;
+    }
+    folder.commit();
+    out << "reproduce: " << n_ok << " of " << r.cases.size() << " runs, " << shown << " of 4 claims shown, "
+        << fixed(r.total_s, 1) << " s -> " << (fs::path(folder.finalPath()) / "report.md").string() << "\n";
+    if (bad) return kExitBadInput;
+    return failure ? kExitFailure : kExitOk;
+  });
 }
-
 }  // namespace app
 }  // namespace episervo

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "episervo/app/atomic_output_dir.h"
 #include "episervo/app/run_folder.h"
 #include "episervo/common/units.h"
 #include "episervo/io/scenario_yaml.h"
@@ -10,16 +11,25 @@
 namespace episervo {
 namespace app {
 
+std::string defaultRunFolder(const std::string& name) {
+  const std::string folder = folderNameFrom(name);
+  if (folder.empty())
+    throw ConfigError("name", "`" + name +
+                                  "` makes no folder name (the default output folder "
+                                  "is out/<name>, made of its "
+                                  "letters, digits, '-', '_', '.', '+'); give a name "
+                                  "with a letter or a digit, or --out DIR");
+  return (std::filesystem::path("out") / folder).string();
+}
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err, sim::RunSummary* summary_out,
                 sim::Scenario* scenario_out) {
   return withExitStatus(err, [&]() -> int {
     io::KeyOrigins origins;
     const sim::Scenario scenario = io::loadScenario(options.scenario_path, options.overrides, origins);
     const vision::Scene scene = io::loadScenarioScene(scenario, origins, options.scenario_path);
-    const std::string out_dir =
-        options.out_dir.empty() ? (std::filesystem::path("out") / scenario.name).string() : options.out_dir;
     RunResult run;
     try {
+      const std::string out_dir = options.out_dir.empty() ? defaultRunFolder(scenario.name) : options.out_dir;
       run = runToFolder(scenario, scene, out_dir, RunProducts{options.progress, true, true}, err);
     } catch (const ConfigError& e) {
       throw io::locateConfigError(e, options.scenario_path, origins);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/interrupt.h"
 #include "episervo/app/plots.h"
 #include "episervo/app/progress.h"
 #include "episervo/app/run_images.h"
@@ -30,7 +31,7 @@ RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& s
   const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
   RunResult result;
-  result.summary = simulation.run();
+  result.summary = simulation.run([](const sim::StepRecord&) { throwIfInterrupted(); });
   result.wall_time_s = secondsSince(start);
   return result;
 }
@@ -40,7 +41,7 @@ RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& s
 RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene, const std::string& out_dir,
                       const RunProducts& products, std::ostream& warnings) {
   if (out_dir.empty()) return runWithoutFolder(scenario, scene);
-  AtomicOutputDir dir(out_dir);
+  AtomicOutputDir dir(out_dir, "run");
   io::saveScenario(scenario, dir.file("config.resolved.yaml"));
 
   const auto start = std::chrono::steady_clock::now();
@@ -52,6 +53,8 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   Progress progress(products.progress, "", static_cast<std::size_t>(simulation.stepCount()), false);
   RunResult result;
   result.summary = simulation.run([&](const sim::StepRecord& r) {
+    throwIfInterrupted();  // once per control period: SIGINT, SIGTERM (the
+                           // temporary folder goes with the unwinding)
     log.write(r);
     progress.update(static_cast<std::size_t>(r.step + 1), [&](std::size_t done) {
       char text[64];
@@ -70,9 +73,12 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
     try {
       writeRunPlots(dir.tempPath(), PlotOptions());
     } catch (const std::exception& e) {
+      throwIfInterrupted();  // gnuplot ended by the same Ctrl-C: no warning, the
+                             // run is interrupted
       warnings << "episervo: warning: no plots: " << e.what() << "\n";
     }
   }
+  throwIfInterrupted();
   dir.commit();
   result.folder = dir.finalPath();
   return result;

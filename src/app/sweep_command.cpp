@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "episervo/app/atomic_output_dir.h"
 #include "episervo/app/progress.h"
 #include "episervo/app/worker_pool.h"
 #include "episervo/io/csv.h"
@@ -36,7 +37,7 @@ public:
   explicit DirLock(const fs::path& dir) {
     const std::string path = (dir / ".lock").string();
     fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0644);
-    if (fd_ < 0) throw InputError("--out", 0, "--out", "cannot write in '" + dir.string() + "'");
+    if (fd_ < 0) throw InputError("--out", 0, "", "cannot write in '" + dir.string() + "'");
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd_);
       fd_ = -1;
@@ -86,10 +87,20 @@ SweepPlan planSweep(const SweepOptions& options) {
     p.shard = *env;
   }
   p.jobs = workerCount(options.jobs);
-  const std::string name = p.shard.count == 1 ? p.sweep.name
-                                              : p.sweep.name + ".shard-" + std::to_string(p.shard.index) + "-of-" +
-                                                    std::to_string(p.shard.count);
-  p.dir = options.out_dir.empty() ? fs::path("out") / name : fs::path(options.out_dir);
+  if (options.out_dir.empty()) {
+    const std::string folder = folderNameFrom(p.sweep.name);
+    if (folder.empty())
+      throw InputError(p.sweep.file, 0, "name",
+                       "`" + p.sweep.name +
+                           "` makes no folder name (the default output folder "
+                           "is out/<name>); give a name with a "
+                           "letter or a digit, or --out DIR");
+    p.dir = fs::path("out") / (p.shard.count == 1 ? folder
+                                                  : folder + ".shard-" + std::to_string(p.shard.index) + "-of-" +
+                                                        std::to_string(p.shard.count));
+  } else {
+    p.dir = fs::path(options.out_dir);
+  }
   for (std::uint64_t k = p.shard.index; k < p.sweep.trials; k += p.shard.count) p.ids.push_back(k);
   return p;
 }
@@ -101,14 +112,12 @@ void printPlan(const SweepPlan& p, std::ostream& out) {
   if (p.sweep.trials > 0) out << "trial 0: " << rerunCommand(p.sweep, drawTrial(p.sweep, 0)) << "\n";
 }
 
-/// Creates DIR, or checks that it holds this sweep and shard (resume).
+/// Creates DIR (or checks that episervo may write it: app/atomic_output_dir.h)
+/// and marks it: a sweep's folder is written in place (resume) and holds these
+/// entries only.
 void prepareDirectory(const SweepPlan& p) {
-  std::error_code ec;
-  if (fs::exists(p.dir, ec) && !fs::is_directory(p.dir, ec)) {
-    throw InputError("--out", 0, "--out", "'" + p.dir.string() + "' exists and is not a directory");
-  }
-  fs::create_directories(p.dir, ec);
-  if (ec) throw InputError("--out", 0, "--out", "cannot create '" + p.dir.string() + "': " + ec.message());
+  prepareFolderInPlace(p.dir.string(), "sweep",
+                       {kSweepJson, kTrialsCsv, kTimingCsv, kSummaryJson, kPartialCsv, ".lock", "runs/"});
 }
 
 void checkDirectoryHoldsThisSweep(const SweepPlan& p) {
@@ -118,13 +127,13 @@ void checkDirectoryHoldsThisSweep(const SweepPlan& p) {
     return;
   }
   if (info.definition.dump() != definitionJson(p.sweep).dump()) {
-    throw InputError("--out", 0, "--out",
+    throw InputError("--out", 0, "",
                      "'" + p.dir.string() +
                          "' holds the results of another sweep (or the base scenario changed); "
                          "choose another --out or remove it");
   }
   if (info.shard.index != p.shard.index || info.shard.count != p.shard.count) {
-    throw InputError("--out", 0, "--out",
+    throw InputError("--out", 0, "",
                      "'" + p.dir.string() + "' holds shard " + shardText(info.shard) + ", not " + shardText(p.shard));
   }
 }

@@ -7,9 +7,12 @@
 #
 #   gnuplot -e "run_dir='out/fig2_c'" src/scripts/plot-run.gp
 #
-# writes out/fig2_c/plots/{path,epipoles,states,inputs}.{png,svg}; the law shading and the
-# heading marks are drawn when out/fig2_c/plots/law_intervals.dat and heading_marks.dat exist
-# (written by episervo; the ranges are then autoscaled and the canvas of path.* is square).
+# writes out/fig2_c/plots/{path,epipoles,states,inputs}.{png,svg} after any run: the law shading
+# comes from out/fig2_c/plots/law_intervals.dat when it exists, else from log.csv; the heading marks
+# are drawn when heading_marks.dat exists (both written by episervo; by hand the ranges are
+# autoscaled and the canvas of path.* is square). `episervo plot out/fig2_c` draws them all.
+# Files written by hand into a run folder are not episervo's: a later `episervo run` or `episervo
+# plot` into that folder refuses to replace them (README, "Output folders").
 #
 # Settings (all optional but run_dir):
 #   run_dir        directory holding log.csv
@@ -22,7 +25,7 @@
 #   tstride        time plots: plot every tstride-th row of series  [stride]
 #   tmin, tmax     time axis [s]                                    [from log.csv]
 #   T_s            T of (18): a dotted line at t = T; NaN: none     [NaN]
-#   n_intervals    rows of law_intervals.dat                        [counted]
+#   n_intervals    rows of law_intervals.dat                        [counted; from log.csv without it]
 #   heading_every  period of the heading marks [s] (legend only)    [NaN]
 #   x0 z0 phi0     start pose [m, m, rad]; xf zf phif: final pose   [from log.csv]
 #   xmin xmax zmin zmax   ranges of the x-z plot [m]                [autoscale]
@@ -62,11 +65,19 @@ if (!exists("v_lim")) v_lim = NaN
 if (!exists("w_lim")) w_lim = NaN
 intervals_file = plots_dir . '/law_intervals.dat'
 marks_file = plots_dir . '/heading_marks.dat'
-if (!exists("n_intervals")) n_intervals = int(system("grep -cv '^#' '" . intervals_file . "' 2>/dev/null || true"))
+has_intervals_file = int(system("test -r '" . intervals_file . "' && echo 1 || echo 0"))
+if (!exists("n_intervals") && has_intervals_file) n_intervals = int(system("grep -cv '^#' '" . intervals_file . "' || true"))
 has_marks = int(system("grep -qv '^#' '" . marks_file . "' 2>/dev/null && echo 1 || echo 0"))
 system("mkdir -p '" . plots_dir . "'")
 
 set datafile separator ','
+# Without law_intervals.dat (a run written without --plots): the intervals from log.csv itself,
+# the maximal runs of rows under a law other than `decoupling` (counted, then read into arrays below).
+intervals_from_log = !exists("n_intervals")
+if (intervals_from_log) {
+  n_intervals = 0; prev_law = "decoupling"
+  stats log using (t_k = column("t_s"), law_k = strcol("law"), n_intervals = n_intervals + ((law_k ne "decoupling" && law_k ne prev_law) ? 1 : 0), prev_law = law_k, 0) nooutput
+}
 if (!exists("tmax")) {
   stats log using (column("t_s")) nooutput
   tmin = STATS_min; tmax = STATS_max
@@ -82,11 +93,22 @@ if (!exists("xf")) {
 n_int = (n_intervals > 0) ? n_intervals : 1
 array I0[n_int]; array I1[n_int]; array IK[n_int]
 has_bounded = 0; has_terminal = 0; has_hold = 0; has_other = 0; other_name = ""
+if (n_intervals > 0 && intervals_from_log) {
+  i = 0; prev_law = "decoupling"; t_prev = NaN; dt_log = NaN
+  stats log using (t_k = column("t_s"), law_k = strcol("law"), \
+                   (dt_log != dt_log && t_prev == t_prev) ? (dt_log = t_k - t_prev) : 0, \
+                   (law_k ne prev_law && prev_law ne "decoupling") ? (I1[i] = t_k) : 0, \
+                   (law_k ne "decoupling" && law_k ne prev_law) ? (i = i + 1, I0[i] = t_k, IK[i] = law_k) : 0, \
+                   prev_law = law_k, t_prev = t_k, 0) nooutput
+  if (prev_law ne "decoupling") { I1[i] = t_prev + (dt_log == dt_log ? dt_log : 0) }
+}
 if (n_intervals > 0) {
-  set datafile separator whitespace
-  i = 0
-  stats intervals_file using (i = i + 1, I0[i] = $1, I1[i] = $2, IK[i] = strcol(3), 0) nooutput
-  set datafile separator ','
+  if (!intervals_from_log) {
+    set datafile separator whitespace
+    i = 0
+    stats intervals_file using (i = i + 1, I0[i] = $1, I1[i] = $2, IK[i] = strcol(3), 0) nooutput
+    set datafile separator ','
+  }
   do for [j = 1:n_intervals] {
     if (IK[j] eq "bounded") { has_bounded = 1 }
     else { if (IK[j] eq "terminal") { has_terminal = 1 }

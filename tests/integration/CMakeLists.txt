@@ -26,9 +26,10 @@ episervo_add_gtest(episervo_bad_inputs_tests
           ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_harness.cpp
   LIBS episervo_io)
 add_dependencies(episervo_bad_inputs_tests episervo)
-# Atomic output directories: a run killed mid-way, a second run, a refused run.
+# Output folders (the ownership rule, names, atomic replacement) and interrupts (SIGINT, SIGTERM).
 episervo_add_gtest(episervo_atomic_output_tests
-  SOURCES test_atomic_output.cpp)
+  SOURCES test_atomic_output.cpp
+  LIBS episervo_app nlohmann_json::nlohmann_json)
 add_dependencies(episervo_atomic_output_tests episervo)
 episervo_add_gtest(episervo_estimated_loop_tests
   SOURCES test_estimated_loop.cpp

@@ -2,9 +2,10 @@
 // runs the real `episervo run` and expects
 //   - exit status 2,
 //   - nothing on stdout and exactly one line on stderr, `episervo: FILE:LINE: KEY: MESSAGE`
-//     naming the file (scenario, scene, `--set` or `--out`), the 1-based line (0: none) and
-//     the dotted key (left out with the `KEY: ` when there is none), MESSAGE saying what was
-//     expected,
+//     naming the file (scenario, scene, the override `--set KEY=VALUE` or
+//     `--out`), the 1-based line (`FILE: ` alone when there is none) and the
+//     dotted key (left out with the `KEY: ` when there is none), MESSAGE saying
+//     what was expected,
 //   - no output directory (and no `.tmp-*` sibling left behind).
 // The cases: every fixture of tests/data/bad/ (scenario files; scene files through a scenario
 // that points at them), the `--set` cases of tests/data/bad_set.txt, and a few special ones
@@ -27,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "episervo/io/yaml_strict.h"
 #include "read_file.h"
 
 namespace {
@@ -89,7 +91,8 @@ struct Case {
   int line = 0;                   ///< LINE of the message
   std::string key;                ///< KEY of the message, empty: none
   std::string expect;             ///< a fragment of MESSAGE: what was expected
-  std::string scenario_text;      ///< if set: written to {tmp}/scenario.yaml, which goes first in args
+  std::string scenario_text;      ///< if set: written to {tmp}/scenario.yaml, which
+                                  ///< goes first in args
   std::string out = "{tmp}/out";  ///< the --out argument
   bool plain_file = false;        ///< create {tmp}/plainfile (a regular file) first
 };
@@ -113,7 +116,8 @@ struct FileCase {
   int line;
   const char* key;
   const char* expect;
-  const char* reported_file = nullptr;  ///< the file the message names, if not the fixture (relative to tests/data/)
+  const char* reported_file = nullptr;  ///< the file the message names, if not the fixture (relative to
+                                        ///< tests/data/)
 };
 
 // Scenario files: given to `episervo run` as they are.
@@ -280,7 +284,7 @@ std::vector<Case> setCases() {
       continue;
     }
     c.args = {kGood + "scenario_minimal.yaml", "--set", fields[0]};
-    c.file = "--set";
+    c.file = "--set " + fields[0];
     c.line = 0;
     c.key = fields[1] == "-" ? "" : fields[1];
     c.expect = fields[2];
@@ -340,25 +344,25 @@ std::vector<Case> allCases() {
   special("set_scene_bad", {minimal, "--set", "scene=" + kBad + "scene_nan.yaml"}, kBad + "scene_nan.yaml", 4,
           "landmarks[1][0]", "NaN is not allowed");
   // a --set value holding a newline: still one line on stderr
-  special("set_value_with_newline", {minimal, "--set", "sim.dt_s=0.01\nsim.x=3"}, "--set", 0, "sim.dt_s",
-          "expected a number, got \"0.01 sim.x=3\" (in `--set sim.dt_s=0.01\\nsim.x=3`)");
+  special("set_value_with_newline", {minimal, "--set", "sim.dt_s=0.01\nsim.x=3"}, "--set sim.dt_s=0.01\nsim.x=3", 0,
+          "sim.dt_s", "expected a number, got \"0.01 sim.x=3\"");
   // an override that makes a default value invalid: the default is blamed, in the scenario file
   special("set_makes_default_invalid", {minimal, "--set", "sim.duration_s=0.001"}, minimal, 0, "sim.dt_s",
           "expected at most sim.duration_s = 0.001 s, got 0.01 (the default value");
   // a later --set cannot repair an earlier bad one: the first error is reported
-  special("set_first_error_wins", {minimal, "--set", "sim.dt_s=-1", "--set", "controller.kk=1"}, "--set", 0,
-          "controller.kk", "unknown key; did you mean `controller.kc`?");
+  special("set_first_error_wins", {minimal, "--set", "sim.dt_s=-1", "--set", "controller.kk=1"},
+          "--set controller.kk=1", 0, "controller.kk", "unknown key; did you mean `controller.kc`?");
   // output directories that cannot be written
-  Case* c = special("out_parent_is_a_file", {minimal}, "--out", 0, "--out", "cannot create '{tmp}/plainfile': ");
+  Case* c = special("out_parent_is_a_file", {minimal}, "--out", 0, "", "cannot create '{tmp}/plainfile': ");
   c->out = "{tmp}/plainfile/run";
   c->plain_file = true;
-  c = special("out_is_a_file", {minimal}, "--out", 0, "--out", "'{tmp}/plainfile' exists and is not a directory");
+  c = special("out_is_a_file", {minimal}, "--out", 0, "", "'{tmp}/plainfile' exists and is not a folder");
   c->out = "{tmp}/plainfile";
   c->plain_file = true;
   // /proc refuses new directories, even to root (CI runs as root, so a chmod 0555 directory would not do)
-  c = special("out_in_proc", {minimal}, "--out", 0, "--out", "cannot write in '/proc': ");
+  c = special("out_in_proc", {minimal}, "--out", 0, "", "cannot write in '/proc': ");
   c->out = "/proc/episervo-bad-inputs-run";
-  c = special("out_below_proc", {minimal}, "--out", 0, "--out", "cannot create '/proc/episervo-bad-inputs': ");
+  c = special("out_below_proc", {minimal}, "--out", 0, "", "cannot create '/proc/episervo-bad-inputs': ");
   c->out = "/proc/episervo-bad-inputs/run";
   return cases;
 }
@@ -401,7 +405,7 @@ TEST_P(BadInput, ExitsWith2AndOneLineNamingFileLineAndKey) {
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line on stderr: " << r.err;
   EXPECT_EQ(r.err.back(), '\n') << r.err;
-  const std::string prefix = "episervo: " + substitute(c.file, tmp) + ":" + std::to_string(c.line) + ": " +
+  const std::string prefix = "episervo: " + episervo::io::locationPrefix(substitute(c.file, tmp), c.line) +
                              (c.key.empty() ? "" : c.key + ": ");
   ASSERT_EQ(r.err.compare(0, prefix.size(), prefix), 0) << "expected `" << prefix << "...`, got: " << r.err;
   const std::string message = r.err.substr(prefix.size());

@@ -274,9 +274,11 @@ TEST_F(Sweep, ResumeAfterAnInterruptionKeepsTheFlushedRowsAndDropsACutLine) {
   const std::string sweep = write("s.yaml", smallSweep());
   ASSERT_EQ(sweepIn(sweep, path("ref")).status, 0);
 
-  // What an interrupted run leaves: sweep.json and a partial file, its last line cut.
+  // What an interrupted run leaves: its marker, sweep.json and a partial file, its last line cut
+  // (a SIGKILL; SIGINT and SIGTERM end the trials under way without a row: test_atomic_output.cpp).
   const std::string out = path("out");
   fs::create_directories(out);
+  fs::copy_file(path("ref") + "/.episervo.json", out + "/.episervo.json");
   fs::copy_file(path("ref") + "/sweep.json", out + "/sweep.json");
   const auto ref = lines(readFile(path("ref") + "/trials.csv"));
   std::string partial = ref[0] + ",wall_time_s\n";

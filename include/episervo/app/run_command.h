@@ -16,10 +16,13 @@ namespace app {
 struct RunOptions {
   std::string scenario_path;           ///< SCENARIO.yaml
   std::vector<std::string> overrides;  ///< `--set KEY=VALUE`, in order
-  std::string out_dir;                 ///< `--out DIR`; empty: out/<scenario name>
+  std::string out_dir;                 ///< `--out DIR`; empty: defaultRunFolder(scenario name)
   bool progress = true;                ///< progress line on stderr when it is a terminal
 };
 
+/// `out/<folder name of name>` (folderNameFrom()), the default output folder of
+/// a run. \throws ConfigError (key `name`) when the name makes no folder name.
+std::string defaultRunFolder(const std::string& name);
 /// Runs one scenario and writes config.resolved.yaml, log.csv and summary.json (and the images
 /// and plots the scenario asks for) into the output directory atomically (runToFolder()).
 /// Errors are reported on `err` in one line: bad input (config, scene, arguments) gives
