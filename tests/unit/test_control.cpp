@@ -16,7 +16,10 @@ namespace geo = episervo::geometry;
 namespace {
 constexpr double kAlpha = 600.0;
 ctl::EpipoleMeasurement measure(const geo::Pose2& p) {
-  return {geo::analyticEpipoles(p, kAlpha), geo::analyticBranch(p), true, false, 0.0, {}};
+  ctl::EpipoleMeasurement m;
+  m.e = geo::analyticEpipoles(p, kAlpha);
+  m.branch = geo::analyticBranch(p);
+  return m;
 }
 }  // namespace
 
@@ -115,9 +118,10 @@ TEST(DecouplingLaw, EqualsMInverseTimesTheCorrectedReferenceRate) {
 TEST(Params, ValidateRejectsBadGains) {
   ctl::EpipolarSmcParams p;
   EXPECT_NO_THROW(p.validate());
-  for (double ctl::EpipolarSmcParams::*m : {&ctl::EpipolarSmcParams::kc, &ctl::EpipolarSmcParams::kt,
-                                            &ctl::EpipolarSmcParams::kc_sm, &ctl::EpipolarSmcParams::M,
-                                            &ctl::EpipolarSmcParams::T, &ctl::EpipolarSmcParams::d}) {
+  using Member = double ctl::EpipolarSmcParams::*;
+  for (Member m : std::initializer_list<Member>{&ctl::EpipolarSmcParams::kc, &ctl::EpipolarSmcParams::kt,
+                                                &ctl::EpipolarSmcParams::kc_sm, &ctl::EpipolarSmcParams::M,
+                                                &ctl::EpipolarSmcParams::T, &ctl::EpipolarSmcParams::d}) {
     ctl::EpipolarSmcParams q;
     q.*m = -1.0;
     EXPECT_THROW(ctl::EpipolarSmcTask{q}, std::invalid_argument);
