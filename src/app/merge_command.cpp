@@ -83,7 +83,8 @@ int mergeSweeps(const MergeOptions& options, std::ostream& out, std::ostream& er
     dir.commit();
     const std::uint64_t successes = countSuccesses(sweep, rows);
     out << sweep.name << ": merged " << options.inputs.size() << " directories, " << rows.size() << " trials, "
-        << successes << " succeeded (" << percentText(successes, rows.size()) << ") -> " << dir.finalPath() << "\n";
+        << successes << " succeeded (" << percentText(successes, rows.size()) << "; " << outcomesText(sweep, rows)
+        << ") -> " << dir.finalPath() << "\n";
     return kExitOk;
   });
 }

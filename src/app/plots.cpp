@@ -43,9 +43,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct RunData {
   std::string dir;
   std::string name;  // scenario name (summary.json, else the directory's name)
-  std::vector<double> t, x, z, phi, ecx, etx, ecx_ref, etx_ref, v, w, v_cmd, w_cmd;
+  std::vector<double> t, x, z, phi, ecx, etx, ecx_ref, etx_ref, v, w, v_cmd, w_cmd, held;
   std::vector<std::string> law;
   bool has_cmd = false;
+  bool has_held = false;  // held_s (logs of older versions have none)
   // From config.resolved.yaml when it loads; NaN otherwise.
   double T_s = kNaN, max_v = kNaN, max_w = kNaN;
 };
@@ -77,6 +78,8 @@ void readLog(const std::string& run_dir, RunData& r) {
       r.v_cmd = log.numbers("v_cmd_mps");
       r.w_cmd = log.numbers("w_cmd_radps");
     }
+    r.has_held = log.has("held_s");
+    if (r.has_held) r.held = log.numbers("held_s");
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("plots: ") + e.what());
   }
@@ -280,6 +283,10 @@ void writeEnvelope(const RunData& r, const std::string& path, std::size_t max_ro
     cols.push_back(&r.w_cmd);
     header += ",v_cmd_mps,w_cmd_radps";
   }
+  if (r.has_held) {  // the bucket's maximum is what marks it held
+    cols.push_back(&r.held);
+    header += ",held_s";
+  }
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("plots: cannot write '" + path + "': " + std::strerror(errno));
   std::fprintf(f, "%s\n", header.c_str());
@@ -425,6 +432,7 @@ std::vector<std::string> runSettings(const RunData& r, const fs::path& plots, co
       "ecx_lim=" + gpNumber(epipoleLimit(r.ecx, r.ecx_ref)),
       "etx_lim=" + gpNumber(epipoleLimit(r.etx, r.etx_ref)),
       "has_cmd=" + std::string(r.has_cmd ? "1" : "0"),
+      "has_held=" + std::string(r.has_held ? "1" : "0"),
       "show_v_cmd=" + std::string(clipped_v ? "1" : "0"),
       "show_w_cmd=" + std::string(clipped_w ? "1" : "0"),
       "v_lim=" + gpNumber(r.max_v),

@@ -163,8 +163,9 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
     const std::string report = reproduceReport(r, shown);
     io::writeTextFile((paths.dir / "report.md").string(), report);
     bool bad = false, failure = figureFailure(r);
-    int n_ok = 0;
+    int n_ok = 0, n_converged = 0;
     for (const auto& res : r.results) {
+      if (res.ran && std::string(res.summary.outcome) == "converged") ++n_converged;
       if (res.status == kExitBadInput)
         bad = true;
       else if (res.status != kExitOk)
@@ -172,8 +173,10 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
       if (res.ran) ++n_ok;
     }
     folder.commit();
-    out << "reproduce: " << n_ok << " of " << r.cases.size() << " runs, " << shown << " of 4 claims shown, "
-        << fixed(r.total_s, 1) << " s -> " << (fs::path(folder.finalPath()) / "report.md").string() << "\n";
+    out << "reproduce: " << n_ok << " of " << r.cases.size() << " runs, " << n_converged
+        << " converged in x, phi and z (" << r.cases.size() - n_converged << " listed in the report), " << shown
+        << " of 4 claims shown, " << fixed(r.total_s, 1) << " s -> "
+        << (fs::path(folder.finalPath()) / "report.md").string() << "\n";
     if (bad) return kExitBadInput;
     return failure ? kExitFailure : kExitOk;
   });

@@ -2,7 +2,9 @@
 /// \brief report.md of `episervo reproduce`: the paper's claims decided from the summaries,
 ///        Table I beside the paper's values, every case, step 2, the figures.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "episervo/common/units.h"
@@ -15,6 +17,7 @@ namespace app {
 namespace {
 
 using common::kRadToDeg;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const char* const kTable1[] = {"table1_f4_d8", "table1_f6_d8", "table1_f8_d8", "table1_f6_d15", "table1_f6_d20"};
 
@@ -101,10 +104,19 @@ void claimNoise(const Reproduction& r, Claims& claims) {
   }
   const geometry::Pose2& f = c->summary.final_pose;
   const double phi = f.phi * kRadToDeg;
-  const bool holds = std::fabs(f.x) <= 0.03 && std::fabs(phi) <= 1.0;
-  claims.add("Image noise: x and φ corrected, the depth not (Fig. 6)", true, holds,
-             "final x = " + signedFixed(f.x * 100.0, 2) + " cm (bound 3 cm), φ = " + signedFixed(phi, 3) +
-                 "° (bound 1°); depth z = " + signedFixed(f.z, 3) + " m, " +
+  // Decided at the bounds every other claim uses (sim.converged_x_m, sim.converged_phi_deg of the
+  // shipped defaults: 1 cm, 0.5 deg); the looser bounds of fig6_noise.yaml (3 cm, 1 deg) are named
+  // when the claim holds only with them.
+  const double strict_x = 0.01, strict_phi = 0.5;
+  const bool strict = std::fabs(f.x) <= strict_x && std::fabs(phi) <= strict_phi;
+  const bool loose = std::fabs(f.x) <= 0.03 && std::fabs(phi) <= 1.0;
+  const std::string bounds = strict  ? "within the bounds of the other claims, 1 cm and 0.5°"
+                             : loose ? "**not within 1 cm and 0.5°** (the bounds of the other claims); it holds only "
+                                       "with fig6_noise.yaml's looser 3 cm and 1°"
+                                     : "outside 1 cm and 0.5°, and outside fig6_noise.yaml's looser 3 cm and 1°";
+  claims.add("Image noise: x and φ corrected, the depth not (Fig. 6)", true, strict,
+             "final x = " + signedFixed(f.x * 100.0, 2) + " cm, φ = " + signedFixed(phi, 3) + "°: " + bounds +
+                 "; depth z = " + signedFixed(f.z, 3) + " m, " +
                  (std::fabs(f.z) > 0.03 ? "not corrected, as the paper says (zero dynamics)."
                                         : "small here, although it is not controlled."));
 }
@@ -142,27 +154,69 @@ void tableOne(const Reproduction& r, std::ostringstream& md) {
   md << "\n";
   row("MSE ξ_c", paper_c, true);
   row("MSE ξ_t", paper_t, false);
+  double ours_c[5], ours_t[5];
+  bool all = true;
+  for (int i = 0; i < 5; ++i) {
+    const ReproduceCaseResult* c = r.ran(kTable1[i]);
+    all = all && c;
+    ours_c[i] = c ? c->summary.mse_xi_c_px2 : kNaN;
+    ours_t[i] = c ? c->summary.mse_xi_t_px2 : kNaN;
+  }
+  const auto ratios = [&](const std::string& label, const double* paper, const double* ours) {
+    md << "| " << label << ", ours / paper | ";
+    for (int i = 0; i < 5; ++i) md << (std::isfinite(ours[i]) ? fixed(ours[i] / paper[i], 1) + "×" : "—") << " | ";
+    md << "\n";
+  };
+  ratios("MSE ξ_c", paper_c, ours_c);
+  ratios("MSE ξ_t", paper_t, ours_t);
+  if (all) {
+    md << "\nTrends (columns 1–3: f = 4, 6, 8 mm at d = 8.54 m; columns 2, 4, 5: d = 8.54, 14.56, 19.92 m at "
+          "f = 6 mm):\n";
+    const auto trend = [&](const char* what, const double* paper, const double* ours, int a, int b, int c) {
+      const auto rising = [&](const double* v) { return v[a] < v[b] && v[b] < v[c]; };
+      const auto falling = [&](const double* v) { return v[a] > v[b] && v[b] > v[c]; };
+      const auto word = [&](const double* v) {
+        return rising(v) ? std::string("rises") : falling(v) ? std::string("falls") : std::string("is not monotonic");
+      };
+      const bool agree = word(paper) == word(ours) && word(ours) != "is not monotonic";
+      md << "- " << what << ": the paper's " << word(paper) << ", ours " << word(ours) << " — "
+         << (agree ? "the trends agree." : "**the trends do not agree.**") << "\n";
+    };
+    trend("MSE ξ_c against f", paper_c, ours_c, 0, 1, 2);
+    trend("MSE ξ_t against f", paper_t, ours_t, 0, 1, 2);
+    trend("MSE ξ_c against d", paper_c, ours_c, 1, 3, 4);
+    trend("MSE ξ_t against d", paper_t, ours_t, 1, 3, 4);
+    double lo = 1e300, hi = 0.0;
+    for (int i = 0; i < 5; ++i)
+      for (double q : {ours_c[i] / paper_c[i], ours_t[i] / paper_t[i]}) {
+        lo = std::min(lo, q);
+        hi = std::max(hi, q);
+      }
+    md << "- The ratios ours / paper range from " << fixed(lo, 1) << "× to " << fixed(hi, 1)
+       << "×: the values are not of one order of magnitude, and the paper's units are not known.\n";
+  }
   const ReproduceCaseResult* reference = r.ran(kTable1[1]);
   const double pixel_um = reference ? reference->scenario.camera.pixel_mm * 1000.0 : 10.0;
   md << "\nOurs: mean of ξ² over the rows with t ≤ T (summary.json `mse_xi_c_px2`, `mse_xi_t_px2`), in px² with "
      << fixed(pixel_um, 0)
-     << " µm pixels. The paper gives neither its pixel size nor the units of Table I, so the values compare "
-        "in order of magnitude only. f is the true focal length (the controller assumes 6 mm), d the true "
-        "distance to the target (the controller assumes 12 m).\n\n";
+     << " µm pixels. The paper gives neither its pixel size nor the units of Table I, so the values are "
+        "compared by their ratios and trends only. f is the true focal length (the controller assumes 6 mm), d "
+        "the true distance to the target (the controller assumes 12 m).\n\n";
 }
 
 void everyCase(const Reproduction& r, std::ostringstream& md) {
   md << "## Every case\n\n";
   md << "| case | epipoles | start (x, z, φ) | final x [m] | final z [m] | final φ [deg] | max \\|v\\| [m/s] | "
-        "max \\|ω\\| [rad/s] | law switches | crossed e_cx = 0 | converged | wall [s] | plots |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "max \\|ω\\| [rad/s] | law switches | crossed e_cx = 0 | converged | outcome | wall [s] | plots |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < r.cases.size(); ++i) {
     const ReproduceCase& c = r.cases[i];
     const ReproduceCaseResult& res = r.results[i];
     if (c.group == "depth") continue;  // in the depth section
     const std::string epipoles = c.estimated ? "estimated" : "analytic";
     if (!res.ran) {
-      md << "| `" << c.name << "` | " << epipoles << " | — | failed (exit " << res.status << ") | | | | | | | | | |\n";
+      md << "| `" << c.name << "` | " << epipoles << " | — | failed (exit " << res.status
+         << ") | | | | | | | | | | |\n";
       continue;
     }
     const sim::RunSummary& s = res.summary;
@@ -171,10 +225,41 @@ void everyCase(const Reproduction& r, std::ostringstream& md) {
        << signedFixed(s.final_pose.x, 4) << " | " << signedFixed(s.final_pose.z, 4) << " | "
        << signedFixed(s.final_pose.phi * kRadToDeg, 3) << " | " << fixed(s.max_abs_v_mps, 3) << " | "
        << fixed(s.max_abs_w_radps, 3) << " | " << s.law_switches << " | " << yesNo(s.crossed_singularity) << " | "
-       << yesNo(s.converged) << " | " << fixed(res.wall_s, 1) << " | [path](" << rd << "/plots/path.png), [epipoles]("
-       << rd << "/plots/epipoles.png), [states](" << rd << "/plots/states.png), [inputs](" << rd
-       << "/plots/inputs.png), [summary](" << rd << "/summary.json) |\n";
+       << yesNo(s.converged) << " | " << s.outcome << " | " << fixed(res.wall_s, 1) << " | [path](" << rd
+       << "/plots/path.png), [epipoles](" << rd << "/plots/epipoles.png), [states](" << rd
+       << "/plots/states.png), [inputs](" << rd << "/plots/inputs.png), [summary](" << rd << "/summary.json) |\n";
   }
+  md << "\n";
+}
+
+/// Every case whose outcome is not `converged` (summary.json), with its numbers.
+void casesShort(const Reproduction& r, std::ostringstream& md) {
+  md << "## Cases that did not reach their bounds\n\n"
+        "Bounds: each case's sim.converged_x_m, sim.converged_phi_deg and sim.converged_z_m (summary.json "
+        "`outcome`; `lateral_only` meets the paper's |x|, |φ| criterion with the depth left).\n\n";
+  int n = 0;
+  for (std::size_t i = 0; i < r.cases.size(); ++i) {
+    const ReproduceCase& c = r.cases[i];
+    const ReproduceCaseResult& res = r.results[i];
+    if (!res.ran) {
+      md << "- `" << c.name << "`: did not run (exit " << res.status << ").\n";
+      ++n;
+      continue;
+    }
+    const sim::RunSummary& s = res.summary;
+    if (std::string(s.outcome) == "converged") continue;
+    ++n;
+    const sim::SimConfig& b = res.scenario.sim;
+    md << "- `" << c.name << "`: **" << s.outcome << "**, final x = " << signedFixed(s.final_pose.x * 100.0, 2)
+       << " cm (bound " << fixed(b.converged_x_m * 100.0, 1)
+       << "), φ = " << signedFixed(s.final_pose.phi * kRadToDeg, 3) << "° (bound " << fixed(b.converged_phi_deg, 2)
+       << "), z = " << signedFixed(s.final_pose.z, 3) << " m (bound " << fixed(b.converged_z_m, 2) << "), "
+       << fixed(s.final_distance_m, 3) << " m from the target" << (s.passed_target ? ", passed the target" : "")
+       << (s.stop_t_s >= 0.0 ? std::string(", stopped (") + s.stop_reason + ") at t = " + fixed(s.stop_t_s, 2) + " s"
+                             : std::string())
+       << ".\n";
+  }
+  if (n == 0) md << "None: every case converged in x, φ and z.\n";
   md << "\n";
 }
 
@@ -251,6 +336,7 @@ std::string reproduceReport(const Reproduction& r, int& shown) {
   md << "\n" << shown << " of 4 claims shown by these runs.\n\n";
   tableOne(r, md);
   everyCase(r, md);
+  casesShort(r, md);
   depthCorrection(r, md);
   figures(r, md);
   md << "Total wall time: " << fixed(r.total_s, 1) << " s with " << r.jobs << " parallel run(s).\n";

@@ -1,5 +1,6 @@
 #include "episervo/app/run_command.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "episervo/app/atomic_output_dir.h"
@@ -10,6 +11,17 @@
 
 namespace episervo {
 namespace app {
+
+std::string outcomeText(const sim::RunSummary& s) {
+  const std::string outcome = s.outcome;
+  if (outcome == "lateral_only") return "lateral_only (the paper's |x|, |phi| criterion met; depth left)";
+  if (outcome == "stopped") {
+    char text[96];
+    std::snprintf(text, sizeof text, "stopped (%s at t = %.2f s)", s.stop_reason, s.stop_t_s);
+    return text;
+  }
+  return outcome;
+}
 
 std::string defaultRunFolder(const std::string& name) {
   const std::string folder = folderNameFrom(name);
@@ -35,9 +47,9 @@ int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err,
       throw io::locateConfigError(e, options.scenario_path, origins);
     }
     const sim::RunSummary& s = run.summary;
-    out << scenario.name << ": " << (s.converged ? "converged" : "did not converge") << ", final (x, z, phi) = ("
-        << s.final_pose.x << " m, " << s.final_pose.z << " m, " << s.final_pose.phi * common::kRadToDeg << " deg), "
-        << s.steps << " steps in " << run.wall_time_s << " s -> " << run.folder << "\n";
+    out << scenario.name << ": " << outcomeText(s) << ", final (x, z, phi) = (" << s.final_pose.x << " m, "
+        << s.final_pose.z << " m, " << s.final_pose.phi * common::kRadToDeg << " deg), " << s.final_distance_m
+        << " m from the target, " << s.steps << " steps in " << run.wall_time_s << " s -> " << run.folder << "\n";
     if (summary_out) *summary_out = s;
     if (scenario_out) *scenario_out = scenario;
     return kExitOk;

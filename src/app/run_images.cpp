@@ -201,7 +201,28 @@ struct RunImageWriter::Impl {
   void drawViewLegend();  ///< the glyphs of the view, bottom left
   void drawMapLegend();   ///< the map's legend, in its least busy corner (kept while it stays free)
   void writeFrame(const sim::StepRecord& r, const vision::Correspondences* used);
+  /// After the first frame: the disk use of all of them, from its size (one line on `warnings`).
+  void printDiskEstimate(const fs::path& cam, const fs::path& composite_file);
+  const char* extension = "png";  ///< output.image_format
 };
+
+void RunImageWriter::Impl::printDiskEstimate(const fs::path& cam, const fs::path& composite_file) {
+  std::error_code ec;
+  const double per_frame =
+      static_cast<double>(fs::file_size(cam, ec)) + static_cast<double>(fs::file_size(composite_file, ec));
+  if (ec) return;
+  // Frames to come: one per 1/frameRateHz() of simulated time, t = 0 included.
+  const double count = std::floor(scenario.sim.duration_s * schedule.frameRateHz() + 1e-9) + 1.0;
+  const double mb = per_frame * count / 1e6;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "episervo: images: about %.0f frames of %.0f kB (measured on the first), about %.0f MB in images/%s\n",
+                count, per_frame / 1e3, mb,
+                scenario.output.image_format == sim::OutputConfig::ImageFormat::Png && mb > 100.0
+                    ? " (output.image_format: jpg is about 30 % smaller)"
+                    : "");
+  warnings << text;
+}
 
 void RunImageWriter::Impl::openVideo() {
   const std::string file = (fs::path(run_dir) / "video.mp4").string();
@@ -217,7 +238,8 @@ void RunImageWriter::Impl::openVideo() {
     std::error_code ec;
     fs::remove(file, ec);
     warnings << "episervo: warning: video.mp4 not written: OpenCV's video I/O has no MPEG-4 ('mp4v') encoder here "
-                "(no FFmpeg or GStreamer back-end); the frames are kept as images/view_*.png\n";
+                "(no FFmpeg or GStreamer back-end); the frames are kept as images/view_*."
+             << extension << "\n";
   }
 }
 
@@ -343,10 +365,13 @@ void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Co
   drawTexts(r, used != nullptr);
 
   char name[32];
-  std::snprintf(name, sizeof name, "cam_%05ld.png", frames);
-  writePng(view, (fs::path(images_dir) / name).string());
-  std::snprintf(name, sizeof name, "view_%05ld.png", frames);
-  writePng(frame, (fs::path(images_dir) / name).string());
+  std::snprintf(name, sizeof name, "cam_%05ld.%s", frames, extension);
+  const fs::path cam = fs::path(images_dir) / name;
+  writePng(view, cam.string());
+  std::snprintf(name, sizeof name, "view_%05ld.%s", frames, extension);
+  const fs::path composite_file = fs::path(images_dir) / name;
+  writePng(frame, composite_file.string());
+  if (frames == 0) printDiskEstimate(cam, composite_file);
 
   if (scenario.output.video && !video_failed) {
     if (!video) openVideo();
@@ -379,7 +404,9 @@ RunImageWriter::RunImageWriter(const sim::Scenario& scenario, const vision::Scen
   std::error_code ec;
   fs::create_directories(d.images_dir, ec);
   if (ec) throw std::runtime_error("cannot create " + d.images_dir + ": " + ec.message());
-  writePng(d.renderer->render(geometry::Pose2{0.0, 0.0, 0.0}), (fs::path(d.images_dir) / "target.png").string());
+  if (scenario.output.image_format == sim::OutputConfig::ImageFormat::Jpg) d.extension = "jpg";
+  writePng(d.renderer->render(geometry::Pose2{0.0, 0.0, 0.0}),
+           (fs::path(d.images_dir) / (std::string("target.") + d.extension)).string());
 }
 
 RunImageWriter::~RunImageWriter() = default;

@@ -231,9 +231,9 @@ int runSweep(const SweepOptions& options, std::ostream& out, std::ostream& err) 
     const std::uint64_t successes = countSuccesses(plan.sweep, rows);
     const std::size_t threads = std::min<std::size_t>(plan.jobs, std::max<std::size_t>(pending.size(), 1));
     out << plan.sweep.name << (plan.shard.count > 1 ? " shard " + shardText(plan.shard) : std::string()) << ": "
-        << rows.size() << " trials, " << successes << " succeeded (" << percentText(successes, rows.size()) << "); "
-        << pending.size() << " run now in " << wall << " s on " << threads << (threads == 1 ? " thread" : " threads")
-        << " -> " << plan.dir.string() << "\n";
+        << rows.size() << " trials, " << successes << " succeeded (" << percentText(successes, rows.size()) << "; "
+        << outcomesText(plan.sweep, rows) << "); " << pending.size() << " run now in " << wall << " s on " << threads
+        << (threads == 1 ? " thread" : " threads") << " -> " << plan.dir.string() << "\n";
     return kExitOk;
   });
 }

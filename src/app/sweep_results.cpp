@@ -3,6 +3,8 @@
 
 #include "sweep_results.h"
 
+#include "episervo/sim/run_summary.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -120,6 +122,9 @@ std::string summaryText(const io::SweepDefinition& s, const SweepShard& shard, c
   j["successes"] = st.successes;
   j["success_rate"] = rows.empty() ? 0.0 : static_cast<double>(st.successes) / static_cast<double>(rows.size());
   j["errors"] = st.errors;
+  Json outcomes = Json::object();
+  for (const auto& [name, n] : countOutcomes(s, rows)) outcomes[name] = n;
+  j["outcomes"] = outcomes;
   j["percentiles"] = {{"method", "nearest rank, over the trials that ran"},
                       {"abs_final_x_m", percentilesJson(percentiles(st.abs_x))},
                       {"abs_final_phi_deg", percentilesJson(percentiles(st.abs_phi))},
@@ -288,6 +293,22 @@ std::string percentText(std::uint64_t part, std::uint64_t whole) {
   std::snprintf(buf, sizeof buf, "%.1f%%",
                 whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0);
   return buf;
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> countOutcomes(const io::SweepDefinition& s, const Rows& rows) {
+  const std::size_t column = sweepColumns(s).size() - 2;  // outcome, just before error
+  std::vector<std::pair<std::string, std::uint64_t>> counts;
+  for (const char* o : sim::kOutcomes) counts.emplace_back(o, 0);
+  for (const auto& [id, row] : rows)
+    for (auto& [name, n] : counts) n += row.cells[column] == name ? 1 : 0;
+  return counts;
+}
+
+std::string outcomesText(const io::SweepDefinition& s, const Rows& rows) {
+  std::string text;
+  for (const auto& [name, n] : countOutcomes(s, rows))
+    if (n > 0) text += (text.empty() ? "" : ", ") + std::to_string(n) + " " + name;
+  return text.empty() ? "no outcome" : text;
 }
 
 std::uint64_t countSuccesses(const io::SweepDefinition& s, const Rows& rows) {

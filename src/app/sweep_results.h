@@ -54,6 +54,12 @@ void readRows(const std::string& dir, const std::vector<std::string>& columns, R
 void writeResults(const std::string& dir, const io::SweepDefinition& s, const SweepShard& shard, const Rows& rows);
 /// Rows whose trial met the success criterion.
 std::uint64_t countSuccesses(const io::SweepDefinition& s, const Rows& rows);
+
+/// Trials per outcome (sim::kOutcomes, in that order; the `outcome` column of trials.csv).
+std::vector<std::pair<std::string, std::uint64_t>> countOutcomes(const io::SweepDefinition& s, const Rows& rows);
+
+/// `4 converged, 2 lateral_only`: the outcomes that occurred, for the console line.
+std::string outcomesText(const io::SweepDefinition& s, const Rows& rows);
 /// `12.5%`.
 std::string percentText(std::uint64_t part, std::uint64_t whole);
 

@@ -136,7 +136,7 @@ std::vector<std::string> sweepColumns(const io::SweepDefinition& sweep) {
   std::vector<std::string> columns = {"id", "seed"};
   for (const auto& c : sweepValueColumns(sweep)) columns.push_back(c);
   for (const char* c : {"converged", "final_x_m", "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps",
-                        "law_switches", "error"}) {
+                        "law_switches", "outcome", "error"}) {
     columns.push_back(c);
   }
   return columns;
@@ -181,9 +181,10 @@ std::vector<std::string> trialCells(const SweepTrial& trial, const SweepTrialRes
     cells.push_back(io::formatNumber(s.max_abs_v_mps));
     cells.push_back(io::formatNumber(s.max_abs_w_radps));
     cells.push_back(std::to_string(s.law_switches));
+    cells.push_back(s.outcome);
     cells.push_back("");
   } else {
-    for (int i = 0; i < 6; ++i) cells.push_back("");
+    for (int i = 0; i < 7; ++i) cells.push_back("");
     std::string error = result.error.empty() ? "failed" : result.error;
     std::replace(error.begin(), error.end(), '\n', ' ');
     std::replace(error.begin(), error.end(), '\r', ' ');

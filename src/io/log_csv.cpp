@@ -19,7 +19,7 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal"};
+      "initial_valid", "initial_inliers", "initial_refusal", "held_s"};
   return columns;
 }
 
@@ -109,6 +109,7 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, static_cast<long>(tv.valid ? 1 : 0));
   p = put(p, end, static_cast<long>(tv.inliers));
   p = put(p, tv.refusal ? tv.refusal : "");
+  p = put(p, end, r.held_s);
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }

@@ -44,6 +44,10 @@ std::vector<std::pair<std::string, vision::EstimatorMethod>> enumNames(vision::E
   return names;
 }
 
+std::vector<std::pair<std::string, sim::OutputConfig::ImageFormat>> enumNames(sim::OutputConfig::ImageFormat) {
+  return {{"png", sim::OutputConfig::ImageFormat::Png}, {"jpg", sim::OutputConfig::ImageFormat::Jpg}};
+}
+
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
   using I = sim::OutputConfig::Images;
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
@@ -237,8 +241,11 @@ std::vector<KeyDef> keyTable() {
     key("sim.converged_x_m", [](auto& s) -> auto& { return s.sim.converged_x_m; }, "m", "summary: converged if |x_final| <= this (and the phi and target conditions), > 0"),
     key("sim.converged_phi_deg", [](auto& s) -> auto& { return s.sim.converged_phi_deg; }, "deg", "summary: converged if |phi_final| <= this, > 0"),
     key("sim.passed_target_m", [](auto& s) -> auto& { return s.sim.passed_target_m; }, "m", "summary: passed_target if z ever exceeds this, >= 0"),
+    key("sim.converged_z_m", [](auto& s) -> auto& { return s.sim.converged_z_m; }, "m", "summary outcome: `converged` if also |z_final| <= this, else `lateral_only` (README, summary.json keys), > 0"),
+    key("sim.lost_after_s", [](auto& s) -> auto& { return s.sim.lost_after_s; }, "s", "summary outcome: `lost` if no valid measurement in the last this many seconds, > 0"),
 
     key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
+    key("output.image_format", [](auto& s) -> auto& { return s.output.image_format; }, "-", "format of the images in images/: " + choices<sim::OutputConfig::ImageFormat>() + " (jpg: lossy, about 30 % smaller on the room scene)"),
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
     key("output.video", [](auto& s) -> auto& { return s.output.video; }, "-", "with images on: also write video.mp4"),
     key("output.plots", [](auto& s) -> auto& { return s.output.plots; }, "-", "write per-run plots (gnuplot)"),

@@ -13,7 +13,18 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   nlohmann::ordered_json j;
   j["scenario"] = s.scenario;
   j["converged"] = s.converged;
-  j["final"] = {{"x_m", s.final_pose.x}, {"z_m", s.final_pose.z}, {"phi_deg", s.final_pose.phi * kRadToDeg}};
+  j["lateral_converged"] = s.converged;
+  j["outcome"] = s.outcome;
+  j["final"] = {{"x_m", s.final_pose.x},
+                {"z_m", s.final_pose.z},
+                {"phi_deg", s.final_pose.phi * kRadToDeg},
+                {"distance_m", s.final_distance_m}};
+  j["stop"] = s.stop_t_s >= 0.0 ? nlohmann::ordered_json{{"reason", s.stop_reason},
+                                                         {"t_s", s.stop_t_s},
+                                                         {"x_m", s.stop_pose.x},
+                                                         {"z_m", s.stop_pose.z},
+                                                         {"phi_deg", s.stop_pose.phi * kRadToDeg}}
+                                : nlohmann::ordered_json();
   j["mse_xi_c_px2"] = s.mse_xi_c_px2;
   j["mse_xi_t_px2"] = s.mse_xi_t_px2;
   j["max_abs_v_mps"] = s.max_abs_v_mps;

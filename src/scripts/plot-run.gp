@@ -34,6 +34,7 @@
 #   path_margins   "left right top bottom" margins of path.* [px]   ["80 320 50 60"]
 #   ecx_lim etx_lim  bounds of the epipole axes' autoscale [px]     [1e4]
 #   has_cmd show_v_cmd show_w_cmd  0/1: draw what the law asked (before the limits)  [0]
+#   has_held       0/1: log has held_s; held_min_s: grey bands where held_s > this [s]  [from log.csv; 0.1]
 #   v_lim w_lim    actuator limits [m/s, rad/s] (drawn with the asked command); NaN: none  [NaN]
 #
 # law_intervals.dat: `t_start_s t_end_s law` (whitespace), one interval a line, '#' comments.
@@ -57,6 +58,8 @@ if (!exists("path_w")) path_w = 860
 if (!exists("path_h")) path_h = 800
 if (!exists("path_margins")) path_margins = "80 320 50 60"
 if (!exists("ecx_lim")) ecx_lim = 1e4
+if (!exists("held_min_s")) held_min_s = 0.1
+if (!exists("has_held")) has_held = int(system("head -1 '" . log . "' | grep -c 'held_s' || true"))
 if (!exists("etx_lim")) etx_lim = 1e4
 if (!exists("has_cmd")) has_cmd = 0
 if (!exists("show_v_cmd")) show_v_cmd = 0
@@ -228,6 +231,11 @@ do for [fmt in formats] {
   eval T_line
 
   # ================================================================ epipoles (Fig. 2b)
+  # Held values (held_s > held_min_s: not measured for longer than a few camera periods, e.g. on
+  # rotation-only frames): a wide grey band over the curve, so a flat stretch is not read as a
+  # frozen estimator. Logs without held_s (older versions) draw none.
+  HELD_CX = has_held ? sprintf(', series every tstride using (column("t_s")):(column("held_s") > %g ? column("ecx_px") : NaN) with lines linewidth 6 linecolor rgb "#80999999" title "held (not measured)"', held_min_s) : ""
+  HELD_TX = has_held ? sprintf(', series every tstride using (column("t_s")):(column("held_s") > %g ? column("etx_px") : NaN) with lines linewidth 6 linecolor rgb "#80999999" notitle', held_min_s) : ""
   eval term_cmd(fmt, time_w, 700)
   set output plots_dir . '/epipoles.' . fmt
   set multiplot title title_text noenhanced
@@ -237,13 +245,14 @@ do for [fmt in formats] {
     set yrange [-ecx_lim < * : * < ecx_lim]
     plot series every tstride using (column("t_s")):(column("ecx_px")) with lines linewidth 2 linecolor rgb c_ecx title "e_{cx}", \
          series every tstride using (column("t_s")):(column("ecx_ref_px")) with lines linewidth 1.5 dashtype 2 linecolor rgb c_ref title "e^d_{cx}, reference (18)" \
-         @KEY_LAW
+         @HELD_CX @KEY_LAW
     eval panel_cmd(2, 2, 700)
     set xlabel "t [s]"; set format x "%g"
     set ylabel "e_{tx} [px]"
     set yrange [-etx_lim < * : * < etx_lim]
     plot series every tstride using (column("t_s")):(column("etx_px")) with lines linewidth 2 linecolor rgb c_etx title "e_{tx}", \
-         series every tstride using (column("t_s")):(column("etx_ref_px")) with lines linewidth 1.5 dashtype 2 linecolor rgb c_ref title "e^d_{tx}, reference (18)"
+         series every tstride using (column("t_s")):(column("etx_ref_px")) with lines linewidth 1.5 dashtype 2 linecolor rgb c_ref title "e^d_{tx}, reference (18)" \
+         @HELD_TX
   unset multiplot
   unset output
   set autoscale y

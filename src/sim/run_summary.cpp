@@ -9,9 +9,7 @@
 namespace episervo {
 namespace sim {
 
-RunStatistics::RunStatistics(std::string scenario, double T, double converged_x_m, double converged_phi_rad,
-                             double passed_target_m)
-    : T_(T), conv_x_(converged_x_m), conv_phi_(converged_phi_rad), passed_z_(passed_target_m) {
+RunStatistics::RunStatistics(std::string scenario, double T, const OutcomeBounds& bounds) : T_(T), bounds_(bounds) {
   s_.scenario = std::move(scenario);
 }
 
@@ -20,7 +18,13 @@ void RunStatistics::add(const StepRecord& r) {
   s_.final_pose = r.pose;
   s_.simulated_time_s = r.t;
   s_.max_z_m = std::max(s_.max_z_m, r.pose.z);
-  if (r.pose.z > passed_z_) s_.passed_target = true;
+  if (r.pose.z > bounds_.passed_target_m) s_.passed_target = true;
+  if (r.measurement_valid) last_valid_t_ = r.t;
+  if (r.law == control::Law::Stop && s_.stop_t_s < 0.0) {
+    s_.stop_t_s = r.t;
+    s_.stop_pose = r.pose;
+    s_.stop_reason = "degenerate_frames";  // the only way the servo stops (Simulation::step)
+  }
   s_.max_abs_v_mps = std::max(s_.max_abs_v_mps, std::fabs(r.applied.v));
   s_.max_abs_w_radps = std::max(s_.max_abs_w_radps, std::fabs(r.applied.w));
   s_.max_abs_v_cmd_mps = std::max(s_.max_abs_v_cmd_mps, std::fabs(r.commanded.v));
@@ -55,8 +59,19 @@ RunSummary RunStatistics::finish() const {
     out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);
   }
   if (out.steps > 0) out.bounded_law_fraction = static_cast<double>(n_bounded_) / static_cast<double>(out.steps);
-  out.converged = out.steps > 0 && std::fabs(out.final_pose.x) <= conv_x_ &&
-                  std::fabs(out.final_pose.phi) <= conv_phi_ && !out.passed_target;
+  out.converged = out.steps > 0 && std::fabs(out.final_pose.x) <= bounds_.x_m &&
+                  std::fabs(out.final_pose.phi) <= bounds_.phi_rad && !out.passed_target;
+  out.final_distance_m = std::hypot(out.final_pose.x, out.final_pose.z);
+  // "lost": no valid measurement in the last lost_after_s (a run that never had one counts from t = 0).
+  const bool lost = out.steps > 0 && out.simulated_time_s - std::max(last_valid_t_, 0.0) >= bounds_.lost_after_s;
+  if (out.converged)
+    out.outcome = std::fabs(out.final_pose.z) <= bounds_.z_m ? "converged" : "lateral_only";
+  else if (out.stop_t_s >= 0.0)
+    out.outcome = "stopped";
+  else if (lost)
+    out.outcome = "lost";
+  else
+    out.outcome = "failed";
   return out;
 }
 

@@ -86,6 +86,8 @@ void SimConfig::validate() const {
   common::requirePositive(dt_s, "SimConfig::dt_s");
   common::requirePositive(converged_x_m, "SimConfig::converged_x_m");
   common::requirePositive(converged_phi_deg, "SimConfig::converged_phi_deg");
+  common::requirePositive(converged_z_m, "SimConfig::converged_z_m");
+  common::requirePositive(lost_after_s, "SimConfig::lost_after_s");
   common::requireNonNegative(passed_target_m, "SimConfig::passed_target_m");
 }
 

@@ -69,7 +69,7 @@ bool Simulation::measure(long k) {
 bool Simulation::step(StepRecord& r) {
   if (k_ >= steps_) return false;
   const double t = time();
-  if (k_ > 0) measure(k_);
+  const bool fresh = k_ == 0 || measure(k_);
   // Degenerate frames whose homography is not a rotation: no parallax usable and no heading.
   // While the controller relies on the target pair's parallax this ends the servo; after it
   // (the SMC: arrival, whose terminal rotation is under way, or step 2) they are held.
@@ -84,6 +84,8 @@ bool Simulation::step(StepRecord& r) {
   r.pose = pose_;
   r.measured = measurement_.e;
   r.measurement_valid = measurement_.valid && std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
+  if (fresh && r.measurement_valid && !measurement_.rotation_only) last_measured_t_ = t;
+  r.held_s = t - last_measured_t_;
   r.analytic = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
   r.reference = state.reference;
   r.sc = state.sc;
@@ -117,8 +119,10 @@ void Simulation::recordThirdView(const control::ControllerState& state, StepReco
 }
 
 RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observer) {
-  RunStatistics stats(scenario_.name, scenario_.controller.smc.T, scenario_.sim.converged_x_m,
-                      scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
+  const SimConfig& sim = scenario_.sim;
+  const OutcomeBounds bounds{sim.converged_x_m, sim.converged_phi_deg * common::kDegToRad, sim.converged_z_m,
+                             sim.passed_target_m, sim.lost_after_s};
+  RunStatistics stats(scenario_.name, scenario_.controller.smc.T, bounds);
   stats.setDepthCorrection(scenario_.controller.smc.depth_correction);
   StepRecord r;
   while (step(r)) {

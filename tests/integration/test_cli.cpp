@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -177,6 +179,75 @@ TEST_F(Cli, KeysListsEveryDesignKey) {
                         "controller.kt", "controller.kc_sm", "controller.kt_sm", "controller.M", "controller.N",
                         "sim.dt_s", "sim.duration_s", "sim.seed"})
     EXPECT_NE(r.output.find(std::string("`") + k + "`"), std::string::npos) << k;
+}
+
+TEST_F(Cli, VersionNamesTheProjectVersionAndTheCommit) {
+  const Result r = runEpiservo("--version");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // `episervo 0.1.0 (git abc1234)`: one line; the commit when built from a git checkout (this one).
+  EXPECT_EQ(r.output.rfind("episervo 0.", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find(" (git "), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+// The case: from (0, -10 m, 10 deg) the lateral criterion is met with the depth left
+// (the law corrects x and phi; the depth is the zero dynamics (19)): `converged` stays true (the
+// paper's criterion), the outcome says `lateral_only`, and the console line uses the same word.
+TEST_F(Cli, ALateralOnlyRunSaysSoInTheSummaryAndTheConsole) {
+  const Result r = runEpiservo("run " + write("s.yaml", kGood) +
+                               " --set robot.initial_pose=[0,-10,10] --set sim.duration_s=120 --out " + out());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream js(out() + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  const double z = j["final"]["z_m"].get<double>();
+  ASSERT_GT(std::fabs(z), 0.1) << "the case must leave depth: " << j.dump();
+  EXPECT_TRUE(j["converged"].get<bool>()) << j.dump();
+  EXPECT_TRUE(j["lateral_converged"].get<bool>()) << j.dump();
+  EXPECT_EQ(j["outcome"], "lateral_only") << j.dump();
+  EXPECT_NEAR(j["final"]["distance_m"].get<double>(), std::hypot(j["final"]["x_m"].get<double>(), z), 1e-9);
+  EXPECT_TRUE(j["stop"].is_null());
+  EXPECT_NE(r.output.find("cli_case: lateral_only"), std::string::npos) << r.output;
+  // The default start converges in all three (|z| <= sim.converged_z_m = 10 cm at the end).
+  const std::string conv = (dir_ / "conv").string();
+  const Result c = runEpiservo("run " + write("s.yaml", kGood) + " --set sim.duration_s=120 --out " + conv);
+  ASSERT_EQ(c.status, 0) << c.output;
+  std::ifstream cs(conv + "/summary.json");
+  const nlohmann::json k = nlohmann::json::parse(cs);
+  EXPECT_EQ(k["outcome"], "converged") << k.dump();
+  EXPECT_NE(c.output.find("cli_case: converged"), std::string::npos) << c.output;
+}
+
+// held_s: 0 at the rows that measured both epipoles; during a frozen image (1 s from t = 2 s,
+// refused as frozen: the last measurement is held) it grows to about 1 s; elsewhere at most one
+// camera period (30 Hz) plus a control period.
+TEST_F(Cli, HeldColumnMarksTheRowsWhoseEpipolesWereNotMeasured) {
+  const Result r = runEpiservo(
+      "run " + write("s.yaml", kGood) +
+      " --set sim.duration_s=5 --set faults.freeze_start_s=2 --set faults.freeze_duration_s=1 --out " + out());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto cols = csvHeader(out() + "/log.csv");
+  const auto at = [&](const char* name) { return std::find(cols.begin(), cols.end(), name) - cols.begin(); };
+  ASSERT_LT(at("held_s"), static_cast<long>(cols.size()));
+  std::ifstream in(out() + "/log.csv");
+  std::string line;
+  std::getline(in, line);
+  double max_inside = 0.0, max_outside = 0.0;
+  long zeros = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (line.back() == ',') f.push_back("");
+    const double t = std::stod(f[at("t_s")]), held = std::stod(f[at("held_s")]);
+    if (held == 0.0) ++zeros;
+    if (t >= 2.0 && t < 3.1)
+      max_inside = std::max(max_inside, held);
+    else
+      max_outside = std::max(max_outside, held);
+  }
+  EXPECT_GT(max_inside, 0.9);
+  EXPECT_LE(max_outside, 1.0 / 30.0 + 0.01 + 1e-9);
+  EXPECT_GT(zeros, 100);  // one per camera frame outside the freeze: about 30 per second
 }
 
 TEST_F(Cli, EveryShippedScenarioRunsAndConverges) {

@@ -126,6 +126,29 @@ TEST_F(Plots, WriteRunPlotsOnAnExistingRunDirectory) {
   fs::remove_all(root_ / "a" / "plots");
 }
 
+// `episervo plot RUN_DIR` and the README's by-hand path both draw the figures of a plain run
+// (written without --plots: no law_intervals.dat, the shading comes from log.csv).
+TEST_F(Plots, PlotCommandAndTheByHandScriptDrawAPlainRun) {
+  ASSERT_EQ(runB().status, 0) << runB().output;
+  const fs::path dir = root_ / "b";
+  const Result r = runEpiservo("plot " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  expectRunFigures(dir);
+  fs::remove_all(dir / "plots");
+  const std::string cmd = "cd " + std::string(EPISERVO_SOURCE_DIR) + " && gnuplot -e \"run_dir='" + dir.string() +
+                          "'\" src/scripts/plot-run.gp 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* f : {"path.png", "epipoles.png", "states.png", "inputs.png"}) {
+    EXPECT_TRUE(fs::exists(dir / "plots" / f)) << f;
+    EXPECT_GT(fs::file_size(dir / "plots" / f), 8000u) << f;
+  }
+  fs::remove_all(dir / "plots");
+  // Not a run folder: bad input, one line.
+  const Result bad = runEpiservo("plot " + root_.string() + "/no_such_run");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_EQ(std::count(bad.output.begin(), bad.output.end(), '\n'), 1) << bad.output;
+}
+
 TEST_F(Plots, ComparisonOfTwoRuns) {
   ASSERT_EQ(runA().status, 0) << runA().output;
   ASSERT_EQ(runB().status, 0) << runB().output;

@@ -52,6 +52,12 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
   EXPECT_NE(report.find("Table I"), std::string::npos);
   EXPECT_NE(report.find("(1) Crossing"), std::string::npos);
   EXPECT_NE(report.find("(4) Image noise"), std::string::npos);
+  // Honest report (issue 12): the noise claim states its bounds, Table I its ratios and trends,
+  // and every case short of its bounds is listed with its outcome.
+  EXPECT_NE(report.find("1 cm and 0.5°"), std::string::npos);
+  EXPECT_NE(report.find("ours / paper"), std::string::npos);
+  EXPECT_NE(report.find("Trends"), std::string::npos);
+  EXPECT_NE(report.find("## Cases that did not reach their bounds"), std::string::npos);
 
   for (const char* prefix : {"fig2", "fig2_estimated", "fig4", "fig5", "fig6"})
     for (const char* kind : {"_paths.png", "_epipoles.png"}) {
@@ -79,6 +85,8 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
   for (const auto& c : analytic) {
     const auto j = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
     EXPECT_TRUE(j.at("converged").get<bool>()) << c;
+    if (j.at("outcome").get<std::string>() != "converged")
+      EXPECT_NE(report.find("- `" + c + "`: **" + j.at("outcome").get<std::string>() + "**"), std::string::npos) << c;
   }
   // The depth-correction section: every case with and without step 2, and its own scenario.
   EXPECT_NE(report.find("## Depth correction"), std::string::npos);

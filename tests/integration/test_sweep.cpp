@@ -174,9 +174,13 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
     EXPECT_EQ(rows[i].at("id"), std::to_string(i));
     for (const char* c : {"seed", "robot.initial_pose.x_m", "robot.initial_pose.z_m", "robot.initial_pose.phi_deg",
                           "controller.kc", "camera.image_size_px", "epipoles.estimator", "converged", "final_x_m",
-                          "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps", "law_switches", "error"})
+                          "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps", "law_switches", "outcome", "error"})
       EXPECT_TRUE(rows[i].count(c)) << c;
     EXPECT_EQ(rows[i].at("error"), "");
+    const std::string outcome = rows[i].at("outcome");
+    EXPECT_TRUE(outcome == "converged" || outcome == "lateral_only" || outcome == "stopped" || outcome == "lost" ||
+                outcome == "failed")
+        << outcome;
     const double x = std::stod(rows[i].at("robot.initial_pose.x_m"));
     const double kc = std::stod(rows[i].at("controller.kc"));
     EXPECT_TRUE(x >= -6 && x < 6) << x;
@@ -189,6 +193,17 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
   std::ifstream js(path("out") + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["trials"], 13);
+  // Trials per outcome: the five words, summing to the trials, as trials.csv says.
+  std::uint64_t total = 0;
+  for (const char* o : {"converged", "lateral_only", "stopped", "lost", "failed"}) {
+    ASSERT_TRUE(j["outcomes"].contains(o)) << o;
+    std::uint64_t n = 0;
+    for (const auto& row : rows) n += row.at("outcome") == o ? 1 : 0;
+    EXPECT_EQ(j["outcomes"][o].get<std::uint64_t>(), n) << o;
+    total += n;
+  }
+  EXPECT_EQ(total, 13u);
+  EXPECT_NE(r.output.find(" succeeded ("), std::string::npos) << r.output;
   for (const char* k : {"successes", "success_rate", "failed_ids", "failed", "percentiles"}) EXPECT_TRUE(j.contains(k)) << k;
   for (const char* k : {"abs_final_x_m", "abs_final_phi_deg", "abs_final_z_m"})
     for (const char* p : {"p50", "p90", "p99", "max"}) EXPECT_TRUE(j["percentiles"][k].contains(p)) << k << " " << p;

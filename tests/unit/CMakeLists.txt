@@ -12,5 +12,5 @@ add_subdirectory(io)
 add_subdirectory(alloc)
 # The seams of the simulation: the controller registry and interface, the measurement sources.
 episervo_add_gtest(episervo_sim_tests
-  SOURCES sim/test_seams.cpp
+  SOURCES sim/test_seams.cpp sim/test_outcome.cpp
   LIBS episervo_io)

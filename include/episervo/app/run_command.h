@@ -20,6 +20,9 @@ struct RunOptions {
   bool progress = true;                ///< progress line on stderr when it is a terminal
 };
 
+/// The console's word for a run's outcome (summary.json `outcome`), with the stop's reason and time.
+std::string outcomeText(const sim::RunSummary& s);
+
 /// `out/<folder name of name>` (folderNameFrom()), the default output folder of
 /// a run. \throws ConfigError (key `name`) when the name makes no folder name.
 std::string defaultRunFolder(const std::string& name);

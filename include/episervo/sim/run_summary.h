@@ -10,9 +10,34 @@
 namespace episervo {
 namespace sim {
 
+/// The bounds a run's outcome is judged by (sim.converged_x_m, sim.converged_phi_deg,
+/// sim.converged_z_m, sim.passed_target_m, sim.lost_after_s).
+struct OutcomeBounds {
+  double x_m = 0.01, phi_rad = 0.5 * 3.14159265358979323846 / 180.0, z_m = 0.1;
+  double passed_target_m = 0.01;
+  double lost_after_s = 1.0;
+};
+
+/// How a run ended, in the order it is decided:
+///  - `converged`: |x_f|, |phi_f| and |z_f| within their bounds (and the target not passed);
+///  - `lateral_only`: the paper's criterion, |x_f| and |phi_f| (target not passed), with more than
+///    sim.converged_z_m of depth left;
+///  - `stopped`: the servo ended itself (law `stop`: stop_reason, stop_t_s, stop_pose);
+///  - `lost`: no valid measurement during the last sim.lost_after_s;
+///  - `failed`: anything else.
+const char* const kOutcomes[] = {"converged", "lateral_only", "stopped", "lost", "failed"};
+
 struct RunSummary {
   std::string scenario;
-  bool converged = false;          ///< |x_f| <= sim.converged_x_m and |phi_f| <= sim.converged_phi_deg, and the target was not passed
+  /// The lateral criterion (= lateral_converged): |x_f| <= sim.converged_x_m and |phi_f| <=
+  /// sim.converged_phi_deg, and the target was not passed. The depth is not judged (outcome).
+  bool converged = false;
+  const char* outcome = "failed";  ///< one of kOutcomes
+  double final_distance_m = 0.0;   ///< hypot(x_f, z_f): the distance to the target's position [m]
+  /// "" when the servo did not stop; `degenerate_frames`: epipoles.degenerate_frames_to_stop in a row.
+  const char* stop_reason = "";
+  double stop_t_s = -1.0;          ///< time of the first row under law `stop` [s]; -1 if none
+  geometry::Pose2 stop_pose;       ///< pose at that row
   geometry::Pose2 final_pose;      ///< pose at the last row
   double mse_xi_c_px2 = 0.0;       ///< mean of xi_c^2 over rows with t <= T [px^2]
   double mse_xi_t_px2 = 0.0;       ///< mean of xi_t^2 over rows with t <= T [px^2]
@@ -38,14 +63,15 @@ struct RunSummary {
 /// Accumulates a RunSummary from StepRecords.
 class RunStatistics {
 public:
-  RunStatistics(std::string scenario, double T, double converged_x_m, double converged_phi_rad,
-                double passed_target_m);
+  RunStatistics(std::string scenario, double T, const OutcomeBounds& bounds);
   void add(const StepRecord& r);
   RunSummary finish() const;
 
 private:
   RunSummary s_;
-  double T_, conv_x_, conv_phi_, passed_z_;
+  double T_;
+  OutcomeBounds bounds_;
+  double last_valid_t_ = -1.0;  ///< time of the last row with a valid measurement [s]
   double sum_c_ = 0.0, sum_t_ = 0.0;
   long n_track_ = 0, n_bounded_ = 0;
   bool has_prev_ = false;

@@ -79,6 +79,8 @@ struct SimConfig {
   double converged_x_m = 0.01;      ///< summary: converged if |x_final| <= this [m] ...
   double converged_phi_deg = 0.5;   ///< ... and |phi_final| <= this [deg] ...
   double passed_target_m = 0.01;    ///< ... and z never exceeded this (else passed_target) [m]
+  double converged_z_m = 0.1;       ///< outcome `converged` (not `lateral_only`) if also |z_final| <= this [m]
+  double lost_after_s = 1.0;        ///< outcome `lost` if no valid measurement in the last this [s]
   void validate() const;
 };
 
@@ -86,6 +88,8 @@ struct OutputConfig {
   enum class Images { Off, EveryN, CameraRate };
   Images images = Images::Off;  ///< `off`, `every_n`, `camera_rate`
   int images_every_n = 10;      ///< with `every_n`: one frame every N control periods, >= 1
+  enum class ImageFormat { Png, Jpg };
+  ImageFormat image_format = ImageFormat::Png;  ///< `png` (lossless), `jpg` (lossy, about 30 % smaller)
   bool video = true;            ///< with images on: also write video.mp4
   bool plots = false;           ///< write per-run plots (gnuplot)
   void validate() const;

@@ -92,6 +92,7 @@ private:
   EstimateRecord estimate_;
   long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate
   int degenerate_frames_ = 0;  ///< consecutive degenerate frames
+  double last_measured_t_ = 0.0;  ///< time both epipoles were last measured (StepRecord::held_s) [s]
   std::unique_ptr<FaultInjector> faults_;
   std::uint32_t frame_faults_ = 0;  ///< FaultBit bits of the frame at this step
 };

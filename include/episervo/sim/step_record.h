@@ -43,6 +43,9 @@ struct StepRecord {
   geometry::Pose2 pose;          ///< true pose at t (before the command is applied)
   geometry::Epipoles measured;   ///< epipoles the task received [px]
   bool measurement_valid = true; ///< false: the task held (law Hold)
+  /// Time since `measured` was last measured [s]: 0 at a row whose frame gave both epipoles; between
+  /// frames, after a dropped, refused or rotation-only frame, the last measurement is held.
+  double held_s = 0.0;
   geometry::Epipoles analytic;   ///< eq. (5) at the true pose with the true alpha_x [px]
   control::EpipoleReference reference;  ///< (18) and derivatives [px], [px/s]
   double sc = 0.0, st = 0.0;     ///< sliding surfaces (10) [px]
