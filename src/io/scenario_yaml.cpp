@@ -38,12 +38,6 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Source>> enumNames(sim::
   return {{"analytic", S::Analytic}, {"estimated", S::Estimated}};
 }
 
-std::vector<std::pair<std::string, vision::EstimatorMethod>> enumNames(vision::EstimatorMethod) {
-  std::vector<std::pair<std::string, vision::EstimatorMethod>> names;
-  for (const vision::EstimatorMethod m : vision::kEstimatorMethods) names.emplace_back(vision::toString(m), m);
-  return names;
-}
-
 std::vector<std::pair<std::string, sim::OutputConfig::ImageFormat>> enumNames(sim::OutputConfig::ImageFormat) {
   return {{"png", sim::OutputConfig::ImageFormat::Png}, {"jpg", sim::OutputConfig::ImageFormat::Jpg}};
 }
@@ -184,7 +178,22 @@ KeyDef key(std::string name, Access access, std::string unit, std::string descri
 }
 
 using Source = sim::EpipolesConfig::Source;
-using Estimator = vision::EstimatorMethod;
+
+/// `epipoles.estimator`: a std::string member (vision::EstimatorOptions::method) read as a choice among
+/// the estimator registry's names (vision::estimatorNames()), so that an unknown name is refused where
+/// it is written, like an enum's; written unquoted, like an enum.
+template <class Access>
+KeyDef estimatorKey(std::string name, Access access, std::string unit, std::string description) {
+  std::string names;
+  for (const std::string& n : vision::estimatorNames()) names += (names.empty() ? "" : "|") + n;
+  KeyDef def = key(std::move(name), access, std::move(unit), std::move(description) + names);
+  def.read = [access](Scenario& s, const YamlValue& v, const Location& at) {
+    const std::vector<std::string> known = vision::estimatorNames();
+    access(s) = known[readChoice(v, at, known)];
+  };
+  def.write = [access](const Scenario& s) { return access(s); };
+  return def;
+}
 using Images = sim::OutputConfig::Images;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
@@ -206,7 +215,7 @@ std::vector<KeyDef> keyTable() {
     key("camera.rate_hz", [](auto& s) -> auto& { return s.camera.rate_hz; }, "Hz", "camera frame rate; estimated epipoles are refreshed at this rate"),
 
     key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
-    key("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, "-", "estimator of estimated epipoles: " + choices<Estimator>()),
+    estimatorKey("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, "-", "estimator of estimated epipoles: "),
     key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.estimator.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.estimator.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
