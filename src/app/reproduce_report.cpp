@@ -173,12 +173,12 @@ void tableOne(const Reproduction& r, std::ostringstream& md) {
     md << "\nTrends (columns 1–3: f = 4, 6, 8 mm at d = 8.54 m; columns 2, 4, 5: d = 8.54, 14.56, 19.92 m at "
           "f = 6 mm):\n";
     const auto trend = [&](const char* what, const double* paper, const double* ours, int a, int b, int c) {
-      const auto rising = [&](const double* v) { return v[a] < v[b] && v[b] < v[c]; };
-      const auto falling = [&](const double* v) { return v[a] > v[b] && v[b] > v[c]; };
+      // The shape of the three values: each step up or down ("rises", "falls", "falls then rises", ...).
       const auto word = [&](const double* v) {
-        return rising(v) ? std::string("rises") : falling(v) ? std::string("falls") : std::string("is not monotonic");
+        const std::string first = v[b] > v[a] ? "rises" : "falls", second = v[c] > v[b] ? "rises" : "falls";
+        return first == second ? first : first + " then " + second;
       };
-      const bool agree = word(paper) == word(ours) && word(ours) != "is not monotonic";
+      const bool agree = word(paper) == word(ours);
       md << "- " << what << ": the paper's " << word(paper) << ", ours " << word(ours) << " — "
          << (agree ? "the trends agree." : "**the trends do not agree.**") << "\n";
     };

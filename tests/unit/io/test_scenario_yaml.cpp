@@ -351,8 +351,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 17 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 60u);
+  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 17 + sim 8 + output 5 + faults 11
+  EXPECT_EQ(docs.size(), 63u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
