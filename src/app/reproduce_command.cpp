@@ -1,6 +1,6 @@
 /// \file reproduce_command.cpp
 /// \brief `episervo reproduce`: every case through `episervo run`, in parallel; the comparison
-///        figures; report.md (reproduce_report.cpp).
+///        figures; report.md (reproduce_report.cpp); index.html (reproduce_index.cpp).
 
 #include "episervo/app/reproduce_command.h"
 
@@ -162,6 +162,8 @@ int runReproduce(const ReproduceOptions& options, std::ostream& out, std::ostrea
     int shown = 0;
     const std::string report = reproduceReport(r, shown);
     io::writeTextFile((paths.dir / "report.md").string(), report);
+    // The index links what exists in the folder: the runs, their pages and the figures (relative links).
+    io::writeTextFile((paths.dir / "index.html").string(), reproduceIndexHtml(r, paths.dir.string()));
     bool bad = false, failure = figureFailure(r);
     int n_ok = 0, n_converged = 0;
     for (const auto& res : r.results) {

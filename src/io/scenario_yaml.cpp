@@ -38,13 +38,14 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Source>> enumNames(sim::
   return {{"analytic", S::Analytic}, {"estimated", S::Estimated}};
 }
 
-std::vector<std::pair<std::string, sim::OutputConfig::ImageFormat>> enumNames(sim::OutputConfig::ImageFormat) {
-  return {{"png", sim::OutputConfig::ImageFormat::Png}, {"jpg", sim::OutputConfig::ImageFormat::Jpg}};
-}
-
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
   using I = sim::OutputConfig::Images;
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
+}
+
+std::vector<std::pair<std::string, sim::OutputConfig::ImageFormat>> enumNames(sim::OutputConfig::ImageFormat) {
+  using F = sim::OutputConfig::ImageFormat;
+  return {{"png", F::Png}, {"jpg", F::Jpg}};
 }
 
 template <class T, class Enable = void>
@@ -177,6 +178,17 @@ KeyDef key(std::string name, Access access, std::string unit, std::string descri
   return def;
 }
 
+/// A key in degrees whose member holds radians (e.g. `controller.fov_reverse_bearing_deg`).
+template <class Access>
+KeyDef degreesKey(std::string name, Access access, std::string description) {
+  KeyDef def = key(std::move(name), access, "deg", std::move(description));
+  def.read = [access](Scenario& s, const YamlValue& v, const Location& at) {
+    access(s) = readNumber(v, at) * common::kDegToRad;
+  };
+  def.write = [access](const Scenario& s) { return degreesText(access(s)); };
+  return def;
+}
+
 using Source = sim::EpipolesConfig::Source;
 
 /// `epipoles.estimator`: a std::string member (vision::EstimatorOptions::method) read as a choice among
@@ -195,6 +207,7 @@ KeyDef estimatorKey(std::string name, Access access, std::string unit, std::stri
   return def;
 }
 using Images = sim::OutputConfig::Images;
+using ImageFormat = sim::OutputConfig::ImageFormat;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
 std::vector<KeyDef> keyTable() {
@@ -243,6 +256,13 @@ std::vector<KeyDef> keyTable() {
     key("controller.depth_M_mps", [](auto& s) -> auto& { return s.controller.smc.Mz; }, "m/s", "step-2 translational gain M_z, > 0"),
     key("controller.depth_boundary_layer_m", [](auto& s) -> auto& { return s.controller.smc.depth_boundary_layer; }, "m", "step 2's boundary layer delta_z, as a depth error (at the believed d): Phi_z = |b_z| delta_z, > 0"),
     key("controller.depth_min_bearing_rad", [](auto& s) -> auto& { return s.controller.smc.depth_min_bearing; }, "rad", "depth unobservable (step 2 not started) when |atan(e_tx(0)/alpha_x)| is below this, in (0, pi/2)"),
+    key("controller.fov_aware", [](auto& s) -> auto& { return s.controller.smc.fov_aware; }, "-", "keep the scene in view: FOV-aware references and the FOV guard bound |e_cx| by camera.image_size_px[0] / 2 - fov_margin_px and the target's axis point by camera.image_size_px[0] / 2 - fov_axis_margin_px (README, Keeping the scene in view); false: the paper's references (18)"),
+    key("controller.fov_margin_px", [](auto& s) -> auto& { return s.controller.smc.fov_margin; }, "px", "margin of the bound on |e_cx| from the image border, in [0, camera.image_size_px[0] / 2)"),
+    key("controller.fov_ratio", [](auto& s) -> auto& { return s.controller.smc.fov_ratio; }, "1", "FOV-aware references: |e^d_cx| ~ fov_ratio |e^d_tx| below the cap, > 0"),
+    key("controller.fov_reference_fraction", [](auto& s) -> auto& { return s.controller.smc.fov_reference_fraction; }, "1", "FOV-aware references stay within this fraction of both bounds (|e_cx| and the axis point), in (0, 1]"),
+    key("controller.fov_axis_margin_px", [](auto& s) -> auto& { return s.controller.smc.fov_axis_margin; }, "px", "margin of the bound on the image of the target's axis point at the robot's distance (the scene's direction), in [0, camera.image_size_px[0] / 2)"),
+    degreesKey("controller.fov_reverse_bearing_deg", [](auto& s) -> auto& { return s.controller.smc.fov_reverse_bearing; }, "FOV-aware: a start whose bearing |atan(e_tx(0)/alpha_x)| exceeds this first drives backwards, scene centred, in (0, 90)"),
+    degreesKey("controller.fov_switch_bearing_deg", [](auto& s) -> auto& { return s.controller.smc.fov_switch_bearing; }, "FOV-aware: ... until the bearing of the reference e^d_tx reaches this, in (0, fov_reverse_bearing_deg)"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),
@@ -254,8 +274,8 @@ std::vector<KeyDef> keyTable() {
     key("sim.lost_after_s", [](auto& s) -> auto& { return s.sim.lost_after_s; }, "s", "summary outcome: `lost` if no valid measurement in the last this many seconds, > 0"),
 
     key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
-    key("output.image_format", [](auto& s) -> auto& { return s.output.image_format; }, "-", "format of the images in images/: " + choices<sim::OutputConfig::ImageFormat>() + " (jpg: lossy, about 30 % smaller on the room scene)"),
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
+    key("output.image_format", [](auto& s) -> auto& { return s.output.image_format; }, "-", "file format of images/*: " + choices<ImageFormat>() + " (png: lossless; jpg: JPEG quality 90, about 1.6x smaller)"),
     key("output.video", [](auto& s) -> auto& { return s.output.video; }, "-", "with images on: also write video.mp4"),
     key("output.plots", [](auto& s) -> auto& { return s.output.plots; }, "-", "write per-run plots (gnuplot)"),
 

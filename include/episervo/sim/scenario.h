@@ -66,9 +66,16 @@ struct ControllerConfig {
   /// Focal length the controller believes [mm], > 0: alpha_x,e = focal_mm / camera.pixel_mm
   /// (Scenario::believedAlphaX()), the task's alpha_x and the estimator's K.
   double focal_mm = 6.0;
-  /// The task's parameters, `controller.*` (alpha_x and control_period are derived, not keys:
-  /// taskParameters() in sim/simulation.h).
-  control::EpipolarSmcParams smc;
+  /// The task's parameters, `controller.*` (alpha_x, control_period and fov_half_width =
+  /// camera.image_size_px[0] / 2 are derived, not keys: taskParameters() in sim/simulation.h).
+  /// A scenario keeps the scene in view by default (`controller.fov_aware: true`, README "Keeping
+  /// the scene in view"); the task's own default, and `fov_aware: false`, is the paper's law.
+  control::EpipolarSmcParams smc = sceneInView();
+  static control::EpipolarSmcParams sceneInView() {
+    control::EpipolarSmcParams p;
+    p.fov_aware = true;
+    return p;
+  }
   void validate() const;
 };
 
@@ -89,7 +96,7 @@ struct OutputConfig {
   Images images = Images::Off;  ///< `off`, `every_n`, `camera_rate`
   int images_every_n = 10;      ///< with `every_n`: one frame every N control periods, >= 1
   enum class ImageFormat { Png, Jpg };
-  ImageFormat image_format = ImageFormat::Png;  ///< `png` (lossless), `jpg` (lossy, about 30 % smaller)
+  ImageFormat image_format = ImageFormat::Png;  ///< `png` (lossless) or `jpg` (JPEG, quality 90): images/*
   bool video = true;            ///< with images on: also write video.mp4
   bool plots = false;           ///< write per-run plots (gnuplot)
   void validate() const;
