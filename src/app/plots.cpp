@@ -20,6 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/interrupt.h"
 #include "episervo/io/log_csv.h"
 #include "episervo/io/scenario_yaml.h"
 #include "episervo/sim/scenario.h"
@@ -41,9 +43,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct RunData {
   std::string dir;
   std::string name;  // scenario name (summary.json, else the directory's name)
-  std::vector<double> t, x, z, phi, ecx, etx, ecx_ref, etx_ref, v, w, v_cmd, w_cmd;
+  std::vector<double> t, x, z, phi, ecx, etx, ecx_ref, etx_ref, v, w, v_cmd, w_cmd, held;
   std::vector<std::string> law;
   bool has_cmd = false;
+  bool has_held = false;  // held_s (logs of older versions have none)
   // From config.resolved.yaml when it loads; NaN otherwise.
   double T_s = kNaN, max_v = kNaN, max_w = kNaN;
 };
@@ -75,6 +78,8 @@ void readLog(const std::string& run_dir, RunData& r) {
       r.v_cmd = log.numbers("v_cmd_mps");
       r.w_cmd = log.numbers("w_cmd_radps");
     }
+    r.has_held = log.has("held_s");
+    if (r.has_held) r.held = log.numbers("held_s");
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("plots: ") + e.what());
   }
@@ -278,6 +283,10 @@ void writeEnvelope(const RunData& r, const std::string& path, std::size_t max_ro
     cols.push_back(&r.w_cmd);
     header += ",v_cmd_mps,w_cmd_radps";
   }
+  if (r.has_held) {  // the bucket's maximum is what marks it held
+    cols.push_back(&r.held);
+    header += ",held_s";
+  }
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("plots: cannot write '" + path + "': " + std::strerror(errno));
   std::fprintf(f, "%s\n", header.c_str());
@@ -336,21 +345,6 @@ private:
   std::string path_;
 };
 
-/// Removes a directory on scope exit unless released.
-class RemoveOnFailure {
-public:
-  explicit RemoveOnFailure(std::string path) : path_(std::move(path)) {}
-  ~RemoveOnFailure() {
-    if (!path_.empty()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  void release() { path_.clear(); }
-
-private:
-  std::string path_;
-};
 
 /// Writes law_intervals.dat (the intervals shaded in the time plots).
 void writeLawIntervals(const fs::path& plots, const std::vector<Interval>& intervals) {
@@ -438,6 +432,7 @@ std::vector<std::string> runSettings(const RunData& r, const fs::path& plots, co
       "ecx_lim=" + gpNumber(epipoleLimit(r.ecx, r.ecx_ref)),
       "etx_lim=" + gpNumber(epipoleLimit(r.etx, r.etx_ref)),
       "has_cmd=" + std::string(r.has_cmd ? "1" : "0"),
+      "has_held=" + std::string(r.has_held ? "1" : "0"),
       "show_v_cmd=" + std::string(clipped_v ? "1" : "0"),
       "show_w_cmd=" + std::string(clipped_w ? "1" : "0"),
       "v_lim=" + gpNumber(r.max_v),
@@ -483,12 +478,11 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& options) {
   const RunData r = readRun(run_dir);
   const std::string script = findPlotScript("plot-run.gp", options);
 
-  const fs::path plots = fs::path(run_dir) / "plots";
+  // plots/ is a folder of its own, written atomically: a failure leaves an
+  // older plots/ as it was.
+  AtomicOutputDir folder((fs::path(run_dir) / "plots").string(), "plots", "RUN_DIR");
+  const fs::path plots = folder.tempPath();
   std::error_code ec;
-  fs::create_directories(plots, ec);
-  if (ec) throw std::runtime_error("plots: cannot create '" + plots.string() + "': " + ec.message());
-  RemoveOnFailure guard(plots.string());
-
   const std::vector<Interval> intervals = lawIntervals(r);
   writeLawIntervals(plots, intervals);
   Extent ext;
@@ -512,7 +506,8 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& options) {
   runGnuplot(options, script, runSettings(r, plots, series, stride, intervals.size(), every, frame, options),
              (plots / "gnuplot.log").string(), expected);
   if (stride > 1) fs::remove(series, ec);
-  guard.release();
+  throwIfInterrupted();
+  folder.commit();
 }
 
 void writeComparisonPlots(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,

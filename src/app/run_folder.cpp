@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/interrupt.h"
 #include "episervo/app/plots.h"
 #include "episervo/app/progress.h"
 #include "episervo/app/run_images.h"
@@ -31,7 +32,7 @@ RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& s
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
   RunResult result;
   const auto start = std::chrono::steady_clock::now();
-  result.summary = simulation.run();
+  result.summary = simulation.run([](const sim::StepRecord&) { throwIfInterrupted(); });
   result.wall_time_s = secondsSince(start);
   return result;
 }
@@ -41,7 +42,7 @@ RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& s
 RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene, const std::string& out_dir,
                       const RunProducts& products, std::ostream& warnings) {
   if (out_dir.empty()) return runWithoutFolder(scenario, scene);
-  AtomicOutputDir dir(out_dir);
+  AtomicOutputDir dir(out_dir, "run");
   io::saveScenario(scenario, dir.file("config.resolved.yaml"));
 
   sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
@@ -59,6 +60,8 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   // its first camera frame, the renderer's set-up) nor the video's encoding or the plots.
   const auto start = std::chrono::steady_clock::now();
   result.summary = simulation.run([&](const sim::StepRecord& r) {
+    throwIfInterrupted();  // once per control period: SIGINT, SIGTERM (the
+                           // temporary folder goes with the unwinding)
     log.write(r);
     progress.update(static_cast<std::size_t>(r.step + 1), [&](std::size_t done) {
       char text[64];
@@ -78,10 +81,13 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
     try {
       writeRunPlots(dir.tempPath(), PlotOptions());
     } catch (const std::exception& e) {
+      throwIfInterrupted();  // gnuplot ended by the same Ctrl-C: no warning, the
+                             // run is interrupted
       warnings << "episervo: warning: no plots: " << e.what() << "\n";
     }
   }
   if (page) page->write(dir.tempPath(), result.summary, result.wall_time_s, *images);  // after plots/: it links them
+  throwIfInterrupted();
   dir.commit();
   result.folder = dir.finalPath();
   return result;

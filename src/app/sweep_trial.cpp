@@ -29,7 +29,7 @@ constexpr const char* kSeedKey = "sim.seed";
 /// The sweep-file entry an InputError from a trial's overrides belongs to, if any.
 InputError attribute(const io::SweepDefinition& sweep, const SweepTrial& trial, const InputError& e) {
   const std::string prefix = "trial " + std::to_string(trial.id) + ": ";
-  if (e.file() == "--set") {
+  if (io::isOverrideOrigin(e.file())) {
     const auto matches = [&](const std::string& key) {
       return e.key() == key || (e.key().size() > key.size() && e.key().compare(0, key.size() + 1, key + ".") == 0);
     };
@@ -136,7 +136,7 @@ std::vector<std::string> sweepColumns(const io::SweepDefinition& sweep) {
   std::vector<std::string> columns = {"id", "seed"};
   for (const auto& c : sweepValueColumns(sweep)) columns.push_back(c);
   for (const char* c : {"converged", "final_x_m", "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps",
-                        "law_switches", "error"}) {
+                        "law_switches", "outcome", "error"}) {
     columns.push_back(c);
   }
   return columns;
@@ -181,9 +181,10 @@ std::vector<std::string> trialCells(const SweepTrial& trial, const SweepTrialRes
     cells.push_back(io::formatNumber(s.max_abs_v_mps));
     cells.push_back(io::formatNumber(s.max_abs_w_radps));
     cells.push_back(std::to_string(s.law_switches));
+    cells.push_back(s.outcome);
     cells.push_back("");
   } else {
-    for (int i = 0; i < 6; ++i) cells.push_back("");
+    for (int i = 0; i < 7; ++i) cells.push_back("");
     std::string error = result.error.empty() ? "failed" : result.error;
     std::replace(error.begin(), error.end(), '\n', ' ');
     std::replace(error.begin(), error.end(), '\r', ' ');
@@ -200,7 +201,7 @@ SweepShard parseShard(const std::string& text) {
   SweepShard shard;
   if (slash == std::string::npos || !parseUnsigned(text.substr(0, slash), shard.index) ||
       !parseUnsigned(text.substr(slash + 1), shard.count) || shard.count == 0 || shard.index >= shard.count) {
-    throw io::InputError("--shard", 0, "--shard", "expected I/N with 0 <= I < N (e.g. 0/4), got `" + text + "`");
+    throw io::InputError("--shard", 0, "", "expected I/N with 0 <= I < N (e.g. 0/4), got `" + text + "`");
   }
   return shard;
 }
@@ -214,7 +215,7 @@ std::optional<SweepShard> shardFromEnvironment() {
   const bool ok = parseUnsigned(id, i) && parseUnsigned(count, n) && (!min || !*min || parseUnsigned(min, m)) &&
                   n > 0 && i >= m && i - m < n;
   if (!ok) {
-    throw io::InputError("SLURM_ARRAY_TASK_ID", 0, "SLURM_ARRAY_TASK_ID",
+    throw io::InputError("SLURM_ARRAY_TASK_ID", 0, "",
                          std::string("cannot make a shard from SLURM_ARRAY_TASK_ID=") + id +
                              ", SLURM_ARRAY_TASK_MIN=" + (min ? min : "(unset)") + ", SLURM_ARRAY_TASK_COUNT=" + count +
                              " (use --array=0-(N-1) with step 1, or pass --shard I/N)");

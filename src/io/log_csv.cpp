@@ -21,7 +21,7 @@ const std::vector<std::string>& logColumns() {
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
       "initial_valid", "initial_inliers", "initial_refusal", "visible",
       "handover", "resection_inliers", "resection_rms_px", "resection_x", "resection_z", "resection_phi_rad",
-      "resection_refusal"};
+      "resection_refusal", "held_s"};
   return columns;
 }
 
@@ -120,6 +120,7 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, h.pose.z);
   p = put(p, end, h.pose.phi);
   p = put(p, h.refusal ? h.refusal : "");
+  p = put(p, end, r.held_s);
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }

@@ -290,6 +290,8 @@ std::vector<KeyDef> keyTable() {
     key("sim.converged_x_m", [](auto& s) -> auto& { return s.sim.converged_x_m; }, "m", "summary: converged if |x_final| <= this (and the phi and target conditions), > 0"),
     key("sim.converged_phi_deg", [](auto& s) -> auto& { return s.sim.converged_phi_deg; }, "deg", "summary: converged if |phi_final| <= this, > 0"),
     key("sim.passed_target_m", [](auto& s) -> auto& { return s.sim.passed_target_m; }, "m", "summary: passed_target if z ever exceeds this, >= 0"),
+    key("sim.converged_z_m", [](auto& s) -> auto& { return s.sim.converged_z_m; }, "m", "summary outcome: `converged` if also |z_final| <= this, else `lateral_only` (README, summary.json keys), > 0"),
+    key("sim.lost_after_s", [](auto& s) -> auto& { return s.sim.lost_after_s; }, "s", "summary outcome: `lost` if no valid measurement in the last this many seconds, > 0"),
 
     key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
@@ -315,7 +317,6 @@ std::vector<KeyDef> keyTable() {
 // ---------------------------------------------------------------------------
 // Loading.
 
-constexpr const char* kSetFile = "--set";
 
 /// Where a key got its value.
 struct Origin {
@@ -370,7 +371,7 @@ public:
       const Location at = where.child(entry.key, entry.key_line);
       if (const KeyDef* def = find(at.key)) {
         const auto previous = origins_.find(at.key);
-        if (previous != origins_.end() && previous->second.file == at.file && at.file != kSetFile) {
+        if (previous != origins_.end() && previous->second.file == at.file && !isOverrideOrigin(at.file)) {
           fail(at, "duplicate key (first given on line " + std::to_string(previous->second.line) + ")");
         }
         def->read(scenario_, entry.value, at);
@@ -385,24 +386,24 @@ public:
     }
   }
 
-  /// Applies one `KEY=VALUE` override.
+  /// Applies one `KEY=VALUE` override; its errors, and the keys it sets, are
+  /// located at
+  /// `--set KEY=VALUE` (overrideOrigin()).
   void applyOverride(const std::string& text) {
+    const std::string origin = overrideOrigin(text);
     const auto equals = text.find('=');
-    if (equals == std::string::npos) {
-      throw InputError(kSetFile, 0, trim(text), "expected KEY=VALUE, got `" + text + "`");
-    }
+    if (equals == std::string::npos) throw InputError(origin, 0, "", "expected KEY=VALUE");
     const std::string name = trim(text.substr(0, equals));
-    if (name.empty()) throw InputError(kSetFile, 0, "", "expected KEY=VALUE with a dotted key, got `" + text + "`");
-    const std::string context = " (in `--set " + text + "`)";
+    if (name.empty()) throw InputError(origin, 0, "", "expected KEY=VALUE with a dotted key");
     try {
-      YamlValue value = parseYamlString(text.substr(equals + 1), kSetFile);
+      YamlValue value = parseYamlString(text.substr(equals + 1), origin);
       forgetLines(value);
       YamlValue root;
       root.kind = YamlValue::Kind::Map;
       root.entries.push_back(YamlEntry{name, 0, std::move(value)});
-      apply(root, Location{kSetFile, "", 0});
+      apply(root, Location{origin, "", 0});
     } catch (const InputError& e) {
-      throw InputError(kSetFile, 0, e.key().empty() ? name : e.key(), e.message() + context);
+      throw InputError(origin, 0, e.key().empty() ? name : e.key(), e.message());
     }
   }
 
@@ -477,7 +478,7 @@ sim::Scenario loadScenario(const std::string& path, const std::vector<std::strin
 
   for (const auto& text : overrides) builder.applyOverride(text);
   const Origin* scene_origin = sceneSetBy();
-  if (scene_origin != nullptr && scene_origin->file == kSetFile && !scenario.scene.empty()) {
+  if (scene_origin != nullptr && isOverrideOrigin(scene_origin->file) && !scenario.scene.empty()) {
     scenario.scene = resolvePath(scenario.scene, fs::current_path().string());
   }
   if (!scenario.scene.empty()) {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -241,7 +242,9 @@ TEST_F(RunImages, AnalyticEveryNWritesFramesAndVideo) {
                     {"scene=" + kScene, "sim.duration_s=2", "output.images=every_n", "output.images_every_n=20"},
                     out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.err, "");
+  // The only line on stderr: the disk-use estimate printed after the first frame (README, images).
+  EXPECT_EQ(r.err.rfind("episervo: images: about ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_TRUE(fs::is_regular_file(out / "log.csv"));
   EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
   expectImages(out, 11, 640, 480);  // steps 0, 20, ..., 200

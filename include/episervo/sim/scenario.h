@@ -96,6 +96,8 @@ struct SimConfig {
   double converged_x_m = 0.01;      ///< summary: converged if |x_final| <= this [m] ...
   double converged_phi_deg = 0.5;   ///< ... and |phi_final| <= this [deg] ...
   double passed_target_m = 0.01;    ///< ... and z never exceeded this (else passed_target) [m]
+  double converged_z_m = 0.1;       ///< outcome `converged` (not `lateral_only`) if also |z_final| <= this [m]
+  double lost_after_s = 1.0;        ///< outcome `lost` if no valid measurement in the last this [s]
   void validate() const;
 };
 

@@ -63,6 +63,8 @@ sim:
   converged_x_m: 0.02
   converged_phi_deg: 0.75
   passed_target_m: 0.02
+  converged_z_m: 0.2
+  lost_after_s: 2
 output:
   images: every_n
   images_every_n: 5
