@@ -381,6 +381,13 @@ es::Scenario analyticScenario(const eg::Pose2& pose) {
   return sc;
 }
 
+/// Runs \p sim to its end and counts what those steps allocate; \p steps gets their number.
+Counters countTheRest(es::Simulation& sim, es::StepRecord& r, long& steps) {
+  Counting counting;
+  while (sim.step(r)) ++steps;
+  return counting.counters();
+}
+
 // The whole loop of Simulation::step with one preallocated StepRecord: Fig. 2 (a, b, c) and
 // Fig. 4 (a singular start), analytic epipoles, 120 s at 10 ms; the first 10 periods are warm-up.
 TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
@@ -390,13 +397,8 @@ TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
     es::Simulation sim(analyticScenario(start));
     es::StepRecord r;
     for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
-    Counters counted;
     long steps = 0;
-    {
-      Counting counting;
-      while (sim.step(r)) ++steps;
-      counted = counting.counters();
-    }
+    const Counters counted = countTheRest(sim, r, steps);
     EXPECT_EQ(steps, 12001 - 10);
     EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg
                                   << "): " << counted.news << " operator new, " << counted.mallocs << " malloc\n"
@@ -599,13 +601,8 @@ TEST(Allocations, AnalyticRunWithASceneAllocatesNothingAfterWarmUp) {
     es::StepRecord r;
     for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
     ASSERT_GT(r.visible, 0);
-    Counters counted;
     long steps = 0;
-    {
-      Counting counting;
-      while (sim.step(r)) ++steps;
-      counted = counting.counters();
-    }
+    const Counters counted = countTheRest(sim, r, steps);
     EXPECT_EQ(steps, 12001 - 10);
     EXPECT_EQ(counted.total(), 0) << (fov ? "FOV-aware: " : "paper: ") << counted.news << " operator new, "
                                   << counted.mallocs << " malloc\n"
