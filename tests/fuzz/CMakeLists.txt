@@ -5,8 +5,9 @@
 #   fuzz_set        `--set` lines            -> io::loadScenario with overrides (+ round trip)
 #
 # The loaders are compiled here again, from their sources, with clang and
-# -fsanitize=fuzzer-no-link,address,undefined; the rest of the project (normally built
-# with gcc) is not needed. yaml-cpp is the system library (built with gcc, same libstdc++).
+# -fsanitize=fuzzer-no-link,address,undefined; the rest of the core (the estimator and controller
+# registries the validation looks names up in) is the project's own libraries, built in this
+# configuration with clang, uninstrumented. yaml-cpp is the system library (built with gcc, same libstdc++).
 # The checks themselves are in fuzz_harness.cpp, which the normal gcc build also compiles
 # into episervo_bad_inputs_tests to replay corpus/ and regressions/ (test_fuzz_regressions.cpp).
 #
@@ -20,7 +21,7 @@ endif()
 set(EPISERVO_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
 
 # The loaders and what they need from the core (sim::Scenario::validate() and the validate() of the
-# components it holds), instrumented.
+# components it holds), instrumented; the rest from the libraries linked below.
 add_library(episervo_fuzz_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/io/yaml_strict.cpp
   ${PROJECT_SOURCE_DIR}/src/io/scenario_yaml.cpp
@@ -29,16 +30,17 @@ add_library(episervo_fuzz_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/sim/scenario_validate.cpp
   ${PROJECT_SOURCE_DIR}/src/common/config_error.cpp
   ${PROJECT_SOURCE_DIR}/src/robot/actuator_limits.cpp
-  ${PROJECT_SOURCE_DIR}/src/vision/estimator_options.cpp
   ${PROJECT_SOURCE_DIR}/src/control/epipolar_smc_params.cpp
   fuzz_harness.cpp)
 target_include_directories(episervo_fuzz_loaders PUBLIC
   ${PROJECT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}
-  # header-only use of ViSP (geometry/pose.h includes vpHomogeneousMatrix.h); nothing of it is linked
+  # ViSP headers (geometry/pose.h includes vpHomogeneousMatrix.h)
   $<TARGET_PROPERTY:visp_core,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(episervo_fuzz_loaders PUBLIC ${EPISERVO_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
-target_link_libraries(episervo_fuzz_loaders PUBLIC yaml-cpp Eigen3::Eigen)
+# The estimator registry (with OpenCV), the controller registry and the controllers' parameters
+# come from the project's own libraries (the core, episervo_sim), built here with clang but not instrumented.
+target_link_libraries(episervo_fuzz_loaders PUBLIC yaml-cpp Eigen3::Eigen episervo_sim)
 target_link_options(episervo_fuzz_loaders PUBLIC -fsanitize=address,undefined)
 
 foreach(target scenario scene set)
