@@ -11,6 +11,7 @@ camera:
 epipoles:
   source: analytic
 controller:
+  switching: sign   # the paper's law (12), (15): reproduction; the default is `saturation` (README, The method)
   focal_mm: 6.0
   d_m: 12.0
   T_s: 100.0

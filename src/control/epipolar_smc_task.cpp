@@ -29,6 +29,14 @@ void EpipolarSmcParams::validate() const {
   require(std::isfinite(singular_amplitude) && singular_amplitude >= 0.0, "singular_amplitude", ">= 0");
   require(std::isfinite(boundary_layer) && boundary_layer >= 0.0, "boundary_layer", ">= 0");
   require(std::isfinite(control_period) && control_period > 0.0, "control_period", "> 0");
+  require(std::isfinite(measurement_period) && measurement_period >= 0.0, "measurement_period", ">= 0");
+  require(std::isfinite(layer_margin) && layer_margin >= 1.0, "layer_margin", ">= 1");
+  require(std::isfinite(sta_L) && sta_L > 0.0, "sta_L", "> 0");
+  require(std::isfinite(arrival_distance) && arrival_distance > 0.0, "arrival_distance", "> 0");
+  require(std::isfinite(actuator_lag) && actuator_lag >= 0.0, "actuator_lag", ">= 0");
+  require(std::isfinite(max_w_rate) && max_w_rate >= 0.0, "max_w_rate", ">= 0");
+  require(switching == Switching::Sign || switching == Switching::Saturation || switching == Switching::SuperTwisting,
+          "switching", "sign, saturation or super_twisting");
   require(std::isfinite(Mz) && Mz > 0.0, "Mz", "> 0");
   require(std::isfinite(depth_boundary_layer) && depth_boundary_layer > 0.0, "depth_boundary_layer", "> 0");
   require(std::isfinite(depth_min_bearing) && depth_min_bearing > 0.0 && depth_min_bearing < M_PI / 2.0,
@@ -78,6 +86,9 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
   depth_start_ = -1.0;
   phi_hat_ = 0.0;
   sz_ = 0.0;
+  sta_c_.reset();
+  sta_t_.reset();
+  sta_term_.reset();
 }
 
 double EpipolarSmcTask::depthBoundaryLayer() const {
@@ -108,12 +119,99 @@ const vpColVector& EpipolarSmcTask::depthStep(bool third_view) {
 }
 
 double EpipolarSmcTask::terminalBoundaryLayer() const {
-  return std::max(params_.boundary_layer, params_.alpha_x * params_.N * params_.control_period);
+  const EpipolarSmcParams& p = params_;
+  if (p.switching == Switching::Sign) return std::max(p.boundary_layer, p.alpha_x * p.N * p.control_period);
+  return std::max(p.boundary_layer, rotationLayer(p.alpha_x, p.N, rotationPeriod(), p.layer_margin, 1.0));
+}
+
+double EpipolarSmcTask::samplingPeriod() const {
+  const EpipolarSmcParams& p = params_;
+  return loopPeriod(p.control_period, p.measurement_period, p.actuator_lag, 0.0, 0.0);
+}
+
+double EpipolarSmcTask::rotationPeriod() const {
+  const EpipolarSmcParams& p = params_;
+  return loopPeriod(p.control_period, p.measurement_period, p.actuator_lag, p.N, p.max_w_rate);
+}
+
+double EpipolarSmcTask::scheduledDistance(double t) const {
+  const EpipolarSmcParams& p = params_;
+  if (p.switching == Switching::Sign) return p.d;
+  const EpipoleReference r = traj_.at(t);
+  const double etx0 = traj_.amplitudeTarget(), ecx0 = traj_.amplitudeCurrent();
+  const double g = etx0 != 0.0 ? r.etx / etx0 : 1.0;
+  // Floored at the arrival distance, below which the terminal phase is in force.
+  return scheduledDepth(p.d, g, etx0, ecx0, p.alpha_x, p.arrival_distance);
+}
+
+robot::Twist EpipolarSmcTask::decouplingStep(const LawInputs& in, double d) {
+  const EpipolarSmcParams& p = params_;
+  const DecouplingGains g{p.alpha_x, d, p.kc, p.kt, p.kc_sm, p.kt_sm};
+  if (p.switching == Switching::Sign) return decouplingLaw(in, g, signum(in.sc), signum(in.st));
+  double sigma_c, sigma_t;
+  smoothSigmas(in, sigma_c, sigma_t);
+  return decouplingLaw(in, g, sigma_c, sigma_t);
+}
+
+void EpipolarSmcTask::smoothSigmas(const LawInputs& in, double& sigma_c, double& sigma_t) {
+  const EpipolarSmcParams& p = params_;
+  if (p.switching == Switching::Saturation) {
+    const double T = samplingPeriod();
+    sigma_c = saturate(in.sc, decouplingLayer(p.kc, p.kc_sm, T, p.layer_margin));
+    sigma_t = saturate(in.st, decouplingLayer(p.kt, p.kt_sm, T, p.layer_margin));
+    return;
+  }
+  // Super-twisting: nu replaces -k_sm sign(s), sigma = -nu / k_sm; the integral is bounded by
+  // k_sm, the disturbance (22) the paper's switching gain is sized to reject.
+  const double lambda = 1.5 * std::sqrt(p.sta_L), W = 1.1 * p.sta_L;
+  sigma_c = -sta_c_.step(in.sc, lambda, W, p.kc_sm, p.control_period) / p.kc_sm;
+  sigma_t = -sta_t_.step(in.st, lambda, W, p.kt_sm, p.control_period) / p.kt_sm;
+}
+
+robot::Twist EpipolarSmcTask::boundedStep(const LawInputs& in, double d) {
+  const EpipolarSmcParams& p = params_;
+  if (p.switching == Switching::Sign) {
+    const double b = -in.sin_phi_minus_psi;  // (17)
+    return boundedLaw(p.M, p.N, signum(in.st * b), signum(in.sc));
+  }
+  // The translation: (14)'s through the regularised inverse of b (laws.h smoothBoundedLaw), with
+  // the same switching terms as (14). The rotation: w = -N sat(s_c / Phi_w), Phi_w the rotation
+  // layer; super-twisting: w = cos^2(phi - psi) nu_c / alpha_e, clipped to +-N.
+  const DecouplingGains g{p.alpha_x, d, p.kc, p.kt, p.kc_sm, p.kt_sm};
+  double sigma_c, sigma_t;
+  smoothSigmas(in, sigma_c, sigma_t);
+  double sigma_w;
+  if (p.switching == Switching::Saturation)
+    sigma_w = saturate(in.sc, std::max(p.boundary_layer, rotationLayer(p.alpha_x, p.N, rotationPeriod(), p.layer_margin,
+                                                                       in.cos2_phi_minus_psi)));
+  else
+    sigma_w = std::clamp(in.cos2_phi_minus_psi * sigma_c * p.kc_sm / (p.alpha_x * p.N), -1.0, 1.0);
+  return smoothBoundedLaw(in, g, p.M, p.N, 0.1 * std::sin(p.Th), sigma_t, sigma_w);
+}
+
+robot::Twist EpipolarSmcTask::terminalStep(double e) {
+  const EpipolarSmcParams& p = params_;
+  const double ratio = e / p.alpha_x;
+  const double cos2 = 1.0 / (1.0 + ratio * ratio);  // cos^2 of the angle whose tangent e / alpha is
+  switch (p.switching) {
+    case Switching::Sign: break;
+    case Switching::Saturation:
+      return boundedLaw(p.M, p.N, 0.0, saturate(e, terminalBoundaryLayer() / cos2));
+    case Switching::SuperTwisting: {
+      const double lambda = 1.5 * std::sqrt(p.sta_L), W = 1.1 * p.sta_L;
+      const double nu = sta_term_.step(e, lambda, W, p.N * p.alpha_x, p.control_period);
+      return {0.0, std::clamp(cos2 * nu / p.alpha_x, -p.N, p.N)};
+    }
+  }
+  return boundedLaw(p.M, p.N, 0.0, saturate(e, terminalBoundaryLayer()));
 }
 
 const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMeasurement& m) {
   if (!initialized_) throw std::logic_error("EpipolarSmcTask::computeControlLaw: call initialize() first");
-  ref_ = traj_.at(t);
+  // Sign: the references at t (the paper's law, unchanged). Smooth modes: at the measurement's
+  // time when it is known and not in the future.
+  const double t_ref = params_.switching != Switching::Sign && m.time_s >= 0.0 && m.time_s <= t ? m.time_s : t;
+  ref_ = traj_.at(t_ref);
   u_[0] = 0.0;
   u_[1] = 0.0;
   if (stopped_) {
@@ -148,7 +246,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     law_ = Law::Terminal;
     ref_ = EpipoleReference{};
     const double err = std::isfinite(m.phi) ? p.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4)) : 0.0;
-    u_[1] = boundedLaw(p.M, p.N, 0.0, saturate(err, terminalBoundaryLayer())).w;
+    u_[1] = terminalStep(err).w;
     return u_;
   }
   angles_ = geometry::anglesFromEpipoles(m.e, m.branch, p.alpha_x);
@@ -169,19 +267,21 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   // Arrival: the images say the current camera is no longer behind the target camera
   // (it reached the target's principal plane). Latched: the robot never drives past it.
   if (!m.branch.current_behind_target) arrived_ = true;
+  // Smooth modes: arrived by the schedule once d_hat < arrival_distance (the tracked references
+  // bring d to 0 as g^r, before T when r is large; the layers are sized on d_hat).
+  const double d_hat = scheduledDistance(t_ref);
+  if (p.switching != Switching::Sign && d_hat <= p.arrival_distance) arrived_ = true;
   if (t > p.T || arrived_) {
     // Terminal phase: v = 0; rotate in place until e_cx = e_tx, which holds iff phi = 0
     // (e_cx = alpha tan(phi - psi), e_tx = -alpha tan(psi)), whatever alpha and d are.
     law_ = Law::Terminal;
-    u = boundedLaw(p.M, p.N, 0.0, saturate(m.e.ecx - m.e.etx, terminalBoundaryLayer()));
+    u = terminalStep(m.e.ecx - m.e.etx);
   } else if (angles_.singular_distance < p.Th) {
     law_ = Law::Bounded;
-    const double b = -in.sin_phi_minus_psi;  // (17)
-    u = boundedLaw(p.M, p.N, signum(in.st * b), signum(in.sc));
+    u = boundedStep(in, d_hat);
   } else {
     law_ = Law::Decoupling;
-    const DecouplingGains g{p.alpha_x, p.d, p.kc, p.kt, p.kc_sm, p.kt_sm};
-    u = decouplingLaw(in, g, signum(in.sc), signum(in.st));
+    u = decouplingStep(in, d_hat);
   }
   u_[0] = std::isfinite(u.v) ? u.v : 0.0;
   u_[1] = std::isfinite(u.w) ? u.w : 0.0;

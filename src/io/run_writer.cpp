@@ -80,7 +80,7 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal"};
+      "initial_valid", "initial_inliers", "initial_refusal", "v_drive_mps", "w_drive_radps"};
   return columns;
 }
 
@@ -170,6 +170,8 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, static_cast<long>(tv.valid ? 1 : 0));
   p = put(p, end, static_cast<long>(tv.inliers));
   p = put(p, tv.refusal ? tv.refusal : "");
+  p = put(p, end, r.drive.v);
+  p = put(p, end, r.drive.w);
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }
@@ -194,6 +196,14 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["max_abs_w_radps"] = s.max_abs_w_radps;
   j["max_abs_v_cmd_mps"] = s.max_abs_v_cmd_mps;
   j["max_abs_w_cmd_radps"] = s.max_abs_w_cmd_radps;
+  j["reversals_v"] = s.applied_chattering.v.reversals;
+  j["reversals_w"] = s.applied_chattering.w.reversals;
+  j["total_variation_v_mps"] = s.applied_chattering.v.total_variation;
+  j["total_variation_w_radps"] = s.applied_chattering.w.total_variation;
+  j["reversals_v_cmd"] = s.commanded_chattering.v.reversals;
+  j["reversals_w_cmd"] = s.commanded_chattering.w.reversals;
+  j["total_variation_v_cmd_mps"] = s.commanded_chattering.v.total_variation;
+  j["total_variation_w_cmd_radps"] = s.commanded_chattering.w.total_variation;
   j["bounded_law_fraction"] = s.bounded_law_fraction;
   j["law_switches"] = s.law_switches;
   j["hold_steps"] = s.hold_steps;

@@ -46,6 +46,11 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Estimator>> enumNames(si
           {"essential", E::Essential}};
 }
 
+std::vector<std::pair<std::string, sim::ControllerConfig::Switching>> enumNames(sim::ControllerConfig::Switching) {
+  using W = sim::ControllerConfig::Switching;
+  return {{"sign", W::Sign}, {"saturation", W::Saturation}, {"super_twisting", W::SuperTwisting}};
+}
+
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
   using I = sim::OutputConfig::Images;
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
@@ -177,6 +182,7 @@ KeyDef key(std::string name, Access access, std::string unit, std::string descri
 using Source = sim::EpipolesConfig::Source;
 using Estimator = sim::EpipolesConfig::Estimator;
 using Images = sim::OutputConfig::Images;
+using Switching = sim::ControllerConfig::Switching;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
 std::vector<KeyDef> keyTable() {
@@ -188,6 +194,9 @@ std::vector<KeyDef> keyTable() {
     key("robot.initial_pose", [](auto& s) -> auto& { return s.robot.initial_pose; }, "[m, m, deg]", "initial pose [x_m, z_m, phi_deg]; z < 0 (behind the target), |phi| < 90"),
     key("robot.max_v_mps", [](auto& s) -> auto& { return s.robot.max_v_mps; }, "m/s", "|v| saturation (actuator limit), > 0"),
     key("robot.max_w_radps", [](auto& s) -> auto& { return s.robot.max_w_radps; }, "rad/s", "|w| saturation (actuator limit), > 0"),
+    key("robot.max_a_mps2", [](auto& s) -> auto& { return s.robot.max_a_mps2; }, "m/s^2", "|dv/dt| limit of the drive, applied after the velocity saturation (README, Actuators); 0 = none, >= 0"),
+    key("robot.max_alpha_radps2", [](auto& s) -> auto& { return s.robot.max_alpha_radps2; }, "rad/s^2", "|dw/dt| limit of the drive, after the velocity saturation; 0 = none, >= 0"),
+    key("robot.actuator_tau_s", [](auto& s) -> auto& { return s.robot.actuator_tau_s; }, "s", "time constant of the drive's first-order lag, after the acceleration limit (exact discretisation); 0 = none, >= 0"),
 
     key("camera.focal_mm", [](auto& s) -> auto& { return s.camera.focal_mm; }, "mm", "true focal length; alpha_x = focal_mm / pixel_mm"),
     key("camera.pixel_mm", [](auto& s) -> auto& { return s.camera.pixel_mm; }, "mm", "true pixel size (square pixels)"),
@@ -224,6 +233,10 @@ std::vector<KeyDef> keyTable() {
     key("controller.depth_M_mps", [](auto& s) -> auto& { return s.controller.depth_M_mps; }, "m/s", "step-2 translational gain M_z, > 0"),
     key("controller.depth_boundary_layer_m", [](auto& s) -> auto& { return s.controller.depth_boundary_layer_m; }, "m", "step 2's boundary layer delta_z, as a depth error (at the believed d): Phi_z = |b_z| delta_z, > 0"),
     key("controller.depth_min_bearing_rad", [](auto& s) -> auto& { return s.controller.depth_min_bearing_rad; }, "rad", "depth unobservable (step 2 not started) when |atan(e_tx(0)/alpha_x)| is below this, in (0, pi/2)"),
+    key("controller.switching", [](auto& s) -> auto& { return s.controller.switching; }, "-", "function replacing sign() in (12), (15) and the terminal phase: " + choices<Switching>() + " (sign: the paper's laws; README, The method)"),
+    key("controller.layer_margin", [](auto& s) -> auto& { return s.controller.layer_margin; }, "1", "saturation, super_twisting: mismatch of the loop gain (true / believed) the boundary layers are sized for, >= 1"),
+    key("controller.sta_L_pxps2", [](auto& s) -> auto& { return s.controller.sta_L_pxps2; }, "px/s^2", "super_twisting: bound L on the derivative of each channel's disturbance; lambda = 1.5 sqrt(L), W = 1.1 L, > 0"),
+    key("controller.arrival_distance_m", [](auto& s) -> auto& { return s.controller.arrival_distance_m; }, "m", "saturation, super_twisting: the terminal phase starts when the distance scheduled along the references (README, The method) falls below this, > 0"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),

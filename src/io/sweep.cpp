@@ -422,7 +422,8 @@ std::vector<std::string> sweepColumns(const SweepDefinition& sweep) {
   std::vector<std::string> columns = {"id", "seed"};
   for (const auto& c : sweepValueColumns(sweep)) columns.push_back(c);
   for (const char* c : {"converged", "final_x_m", "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps",
-                        "law_switches", "error"}) {
+                        "law_switches", "reversals_v", "reversals_w", "total_variation_v_mps",
+                        "total_variation_w_radps", "error"}) {
     columns.push_back(c);
   }
   return columns;
@@ -495,9 +496,13 @@ std::vector<std::string> trialCells(const SweepDefinition& sweep, const SweepTri
     cells.push_back(formatNumber(s.max_abs_v_mps));
     cells.push_back(formatNumber(s.max_abs_w_radps));
     cells.push_back(std::to_string(s.law_switches));
+    cells.push_back(std::to_string(s.applied_chattering.v.reversals));
+    cells.push_back(std::to_string(s.applied_chattering.w.reversals));
+    cells.push_back(formatNumber(s.applied_chattering.v.total_variation));
+    cells.push_back(formatNumber(s.applied_chattering.w.total_variation));
     cells.push_back("");
   } else {
-    for (int i = 0; i < 6; ++i) cells.push_back("");
+    for (int i = 0; i < 10; ++i) cells.push_back("");
     std::string error = result.error.empty() ? "failed" : result.error;
     std::replace(error.begin(), error.end(), '\n', ' ');
     std::replace(error.begin(), error.end(), '\r', ' ');

@@ -1,1 +1,1 @@
-target_sources(episervo_core PRIVATE unicycle.cpp)
+target_sources(episervo_core PRIVATE unicycle.cpp actuator.cpp)

@@ -25,6 +25,8 @@ void RunStatistics::add(const StepRecord& r) {
   s_.max_abs_w_radps = std::max(s_.max_abs_w_radps, std::fabs(r.applied.w));
   s_.max_abs_v_cmd_mps = std::max(s_.max_abs_v_cmd_mps, std::fabs(r.commanded.v));
   s_.max_abs_w_cmd_radps = std::max(s_.max_abs_w_cmd_radps, std::fabs(r.commanded.w));
+  s_.applied_chattering.add(r.applied);
+  s_.commanded_chattering.add(r.commanded);
   if (r.law == control::Law::Bounded || r.law == control::Law::Terminal) ++n_bounded_;
   if (r.law == control::Law::Hold) ++s_.hold_steps;
   if (has_prev_ && r.law != prev_law_) ++s_.law_switches;

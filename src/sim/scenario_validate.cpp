@@ -88,6 +88,9 @@ void Scenario::validate() const {
   }
   requirePositive("robot.max_v_mps", robot.max_v_mps);
   requirePositive("robot.max_w_radps", robot.max_w_radps);
+  requireNonNegative("robot.max_a_mps2", robot.max_a_mps2);
+  requireNonNegative("robot.max_alpha_radps2", robot.max_alpha_radps2);
+  requireNonNegative("robot.actuator_tau_s", robot.actuator_tau_s);
 
   // camera
   requirePositive("camera.focal_mm", camera.focal_mm);
@@ -150,6 +153,11 @@ void Scenario::validate() const {
   requirePositive("controller.N", controller.N);
   requireNonNegative("controller.singular_ecx_px", controller.singular_ecx_px);
   requireNonNegative("controller.boundary_layer_px", controller.boundary_layer_px);
+  requireFinite("controller.layer_margin", controller.layer_margin);
+  if (!(controller.layer_margin >= 1.0))
+    throw ConfigError("controller.layer_margin", "expected a number >= 1, got " + show(controller.layer_margin));
+  requirePositive("controller.sta_L_pxps2", controller.sta_L_pxps2);
+  requirePositive("controller.arrival_distance_m", controller.arrival_distance_m);
   requirePositive("controller.depth_M_mps", controller.depth_M_mps);
   requirePositive("controller.depth_boundary_layer_m", controller.depth_boundary_layer_m);
   requireFinite("controller.depth_min_bearing_rad", controller.depth_min_bearing_rad);

@@ -1,5 +1,6 @@
 #include "episervo/sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -9,6 +10,16 @@
 
 namespace episervo {
 namespace sim {
+
+double measurementPeriod(const Scenario& sc) {
+  const double dt = sc.sim.dt_s;
+  const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
+  if (!framed) return dt;
+  // Frame j is due at j / rate (+- jitter J) and taken at the first control period at or after
+  // it: consecutive frames are at most ceil((1/rate + 2J) / dt) periods apart.
+  const double interval = 1.0 / sc.camera.rate_hz + 2.0 * sc.faults.period_jitter_s;
+  return dt * std::max(1.0, std::ceil(interval / dt - 1e-9));
+}
 
 control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   control::EpipolarSmcParams p;
@@ -30,14 +41,35 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   p.Mz = c.depth_M_mps;
   p.depth_boundary_layer = c.depth_boundary_layer_m;
   p.depth_min_bearing = c.depth_min_bearing_rad;
+  using W = ControllerConfig::Switching;
+  p.switching = c.switching == W::Sign ? control::Switching::Sign
+                : c.switching == W::SuperTwisting ? control::Switching::SuperTwisting
+                                                  : control::Switching::Saturation;
+  p.layer_margin = c.layer_margin;
+  p.sta_L = c.sta_L_pxps2;
+  p.arrival_distance = c.arrival_distance_m;
+  p.measurement_period = measurementPeriod(sc);
+  p.actuator_lag = sc.robot.actuator_tau_s;
+  p.max_w_rate = sc.robot.max_alpha_radps2;
   return p;
 }
 
-Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : scenario_(scenario) {
-  scenario_.validate();
+namespace {
+robot::ActuatorParams actuatorParameters(const Scenario& sc) {
+  sc.validate();
+  robot::ActuatorParams a;
+  a.limits.max_v = sc.robot.max_v_mps;
+  a.limits.max_w = sc.robot.max_w_radps;
+  a.max_a = sc.robot.max_a_mps2;
+  a.max_alpha = sc.robot.max_alpha_radps2;
+  a.tau = sc.robot.actuator_tau_s;
+  return a;
+}
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene)
+    : scenario_(scenario), actuator_(actuatorParameters(scenario), scenario.sim.dt_s) {
   task_.setParameters(taskParameters(scenario_));
-  limits_.max_v = scenario_.robot.max_v_mps;
-  limits_.max_w = scenario_.robot.max_w_radps;
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
   faults_ = std::make_unique<FaultInjector>(scenario_.faults, scenario_.sim.seed, 1.0 / scenario_.camera.rate_hz);
@@ -64,12 +96,13 @@ void Simulation::measureAnalytic() {
 
 bool Simulation::measure(long k) {
   frame_faults_ = 0;
+  const double t = static_cast<double>(k) * scenario_.sim.dt_s;
   if (!framed()) {
     measureAnalytic();
+    measurement_.time_s = t;
     return true;
   }
   // Frame j is due at t_j = j / rate (+ jitter); it is taken at the first control period k dt >= t_j.
-  const double t = static_cast<double>(k) * scenario_.sim.dt_s;
   if (t + 1e-9 < faults_->dueTime(next_frame_)) {
     estimate_.frame = false;
     return false;
@@ -102,6 +135,7 @@ bool Simulation::measure(long k) {
   }
   // One component NaN, the valid flag untouched: the task itself must refuse to act on it.
   if (f.nan) measurement_.e.ecx = std::numeric_limits<double>::quiet_NaN();
+  if (!f.frozen) measurement_.time_s = t;  // the frame's time (a frozen frame repeats an older one)
   return true;
 }
 
@@ -128,7 +162,9 @@ bool Simulation::step(StepRecord& r) {
   r.psi = task_.getAngles().psi;
   r.phi_minus_psi = task_.getAngles().phi_minus_psi;
   r.commanded = {u[0], u[1]};
-  r.applied = limits_.apply(r.commanded);
+  const robot::ActuatorStep drive = actuator_.step(r.commanded);
+  r.drive = drive.drive;
+  r.applied = drive.applied;
   r.law = task_.getLaw();
   r.estimate = estimate_;
   if (k_ == 0) r.estimate.frame = framed();

@@ -46,3 +46,9 @@ add_dependencies(episervo_reproduce_tests episervo)
 episervo_add_gtest(episervo_depth_tests
   SOURCES test_depth_correction.cpp
   LIBS episervo_io episervo_core)
+# Smooth switching and the drive (issue 13): the default controller's bounds, the small robot,
+# estimated epipoles, a quarter of the 200-pose sweep at 1/30 s.
+episervo_add_gtest(episervo_smooth_loop_tests
+  SOURCES test_smooth_loop.cpp
+  LIBS episervo_io episervo_core nlohmann_json::nlohmann_json)
+add_dependencies(episervo_smooth_loop_tests episervo)

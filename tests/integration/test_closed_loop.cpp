@@ -1,4 +1,5 @@
-// Closed loop on analytic epipoles (eq. 5), no noise: the paper's Section VI cases.
+// Closed loop on analytic epipoles (eq. 5), no noise: the paper's Section VI cases, with the paper's
+// law (controller.switching: sign, as the shipped paper scenarios say).
 // Bounds (issue "Core"): at T + 20 s, |x| <= 1 cm and |phi| <= 0.5 deg; z <= +1 cm throughout
 // (the robot never drives past the target); commands within the actuator limits.
 #include <gtest/gtest.h>
@@ -31,6 +32,7 @@ Outcome runCase(const Case& c, double dt) {
   sc.robot.initial_pose = {c.x, c.z, c.phi_deg * kDeg};
   sc.robot.max_v_mps = 1.2;
   sc.robot.max_w_radps = 2.0;
+  sc.controller.switching = sim::ControllerConfig::Switching::Sign;  // the paper's law (the default: test_smooth_loop.cpp)
   sc.camera.focal_mm = c.true_focal_mm;
   sc.controller.focal_mm = 6.0;
   sc.controller.d_m = 12.0;

@@ -56,7 +56,7 @@ void expectWithinLimits(const Outcome& o, const sim::Scenario& sc, const std::st
 
 struct Pose {
   double x, z, phi_deg;
-  bool leaves_depth;  // step 1 alone leaves more than 1 m of depth
+  bool leaves_depth;  // step 1 alone leaves more than 0.5 m of depth
 };
 std::string poseName(const ::testing::TestParamInfo<Pose>& info) {
   auto n = [](double v) { return (v < 0 ? "m" : "p") + std::to_string(static_cast<int>(std::lround(std::fabs(v)))); };
@@ -95,8 +95,11 @@ TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
   }
   // Step 2 never makes the depth error worse, and corrects it where step 1 left a real one.
   EXPECT_LE(std::fabs(f.z), std::fabs(b.summary.final_pose.z) + 1e-9);
+  // (A precondition, not a bound: step 1 must leave a real depth error for step 2 to correct.
+  // The default switching (saturation) leaves 2.1 m at (-2, -25, -5 deg) and 0.94 m at
+  // (8, -15, -25 deg); the paper's sign law 2.8 m and more than 1 m.)
   if (p.leaves_depth) {
-    EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.0) << "step 1 alone";
+    EXPECT_GT(std::fabs(b.summary.final_pose.z), 0.5) << "step 1 alone";
   }
   std::printf("(%g, %g, %g deg): final z without step 2 %.4f m, with %.4f m (step 2 from t = %.2f s)\n", p.x, p.z,
               p.phi_deg, b.summary.final_pose.z, f.z, t2);
@@ -115,7 +118,8 @@ TEST(DepthAnalyticShortT, CorrectsTheDepthStepOneLeaves) {
   with.controller.T_s = without.controller.T_s = 30.0;
   with.sim.duration_s = without.sim.duration_s = 60.0;
   const Outcome a = runScenario(with), b = runScenario(without);
-  EXPECT_GT(std::fabs(b.summary.final_pose.z), 3.0);
+  // Precondition: step 1 leaves a real depth error (saturation 2.1 m, sign more than 3 m).
+  EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.5);
   // What is left is the lateral error of step 1 seen along the bearing from C0: |x| |z0 / x0|.
   EXPECT_LE(std::fabs(a.summary.final_pose.z), std::fabs(a.summary.final_pose.x) * 15.0 / 8.0 + 0.01);
   EXPECT_LE(a.max_z, 0.01);

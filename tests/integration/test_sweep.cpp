@@ -173,7 +173,8 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
     EXPECT_EQ(rows[i].at("id"), std::to_string(i));
     for (const char* c : {"seed", "robot.initial_pose.x_m", "robot.initial_pose.z_m", "robot.initial_pose.phi_deg",
                           "controller.kc", "camera.image_size_px", "epipoles.estimator", "converged", "final_x_m",
-                          "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps", "law_switches", "error"})
+                          "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps", "law_switches",
+                          "reversals_v", "reversals_w", "total_variation_v_mps", "total_variation_w_radps", "error"})
       EXPECT_TRUE(rows[i].count(c)) << c;
     EXPECT_EQ(rows[i].at("error"), "");
     const double x = std::stod(rows[i].at("robot.initial_pose.x_m"));
@@ -468,7 +469,7 @@ TEST_F(Sweep, BadArgumentsExitWithStatus2) {
 }
 
 TEST(ShippedSweeps, AreValid) {
-  for (const char* name : {"poses_analytic", "noise_calibration"}) {
+  for (const char* name : {"poses_analytic", "poses_analytic_30hz", "noise_calibration"}) {
     episervo::io::SweepOptions o;
     o.sweep_path = std::string(EPISERVO_SOURCE_DIR) + "/config/sweeps/" + name + ".yaml";
     o.check_only = true;

@@ -3,7 +3,7 @@
 set_property(DIRECTORY PROPERTY LABELS unit)
 
 episervo_add_gtest(episervo_core_tests
-  SOURCES test_geometry.cpp test_unicycle.cpp test_control.cpp test_depth_correction.cpp sim/test_faults.cpp
+  SOURCES test_geometry.cpp test_unicycle.cpp test_control.cpp test_smooth.cpp test_actuator.cpp test_depth_correction.cpp sim/test_faults.cpp
   LIBS episervo_core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)
   add_subdirectory(vision)

@@ -130,7 +130,9 @@ TEST(Params, ValidateRejectsBadGains) {
 }
 
 TEST(Task, CommutesAtThresholdTh) {
-  ctl::EpipolarSmcTask task;
+  ctl::EpipolarSmcParams paper;
+  paper.switching = ctl::Switching::Sign;  // (15)'s magnitudes M and N are the paper's law
+  ctl::EpipolarSmcTask task(paper);
   const geo::Pose2 start{-3.0, -8.0, -30.0 * M_PI / 180.0};
   task.initialize(measure(start));
   // Away from the singularity: (14).
@@ -229,11 +231,17 @@ TEST(Task, RotationOnlyMeasurementTurnsInPlaceTowardPhiZero) {
     EXPECT_LT(u[1] * phi, 0.0);
     EXPECT_LE(std::fabs(u[1]), 0.4);
   }
-  // Inside the boundary layer the rotation is proportional: one period removes phi (deadbeat for
-  // alpha = alpha_e, Phi = alpha N dt) instead of overshooting.
+  // Inside the boundary layer the rotation is proportional: one period removes phi (sign: deadbeat
+  // for alpha = alpha_e, Phi = alpha N dt) or 1/m of it (saturation: Phi = m alpha N dt, m = 2)
+  // instead of overshooting.
   ctl::EpipoleMeasurement m;
   m.rotation_only = true;
   m.phi = 0.001;
   const double w = task.computeControlLaw(40.0, m)[1];
-  EXPECT_NEAR(w * 0.01, -0.001, 1e-6);
+  EXPECT_NEAR(w * 0.01, -0.001 / 2.0, 1e-6);
+  ctl::EpipolarSmcParams p;
+  p.switching = ctl::Switching::Sign;
+  ctl::EpipolarSmcTask sign(p);
+  sign.initialize(measure({-3.0, -8.0, -0.5}));
+  EXPECT_NEAR(sign.computeControlLaw(40.0, m)[1] * 0.01, -0.001, 1e-6);
 }

@@ -81,6 +81,19 @@ struct EpipolarSmcParams {
   double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
   double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
   double control_period = 0.01;       ///< Delta t [s], > 0
+  /// Interval at which the measurement changes [s]: the control period with analytic epipoles, the
+  /// camera's frame interval (rounded up to control periods) otherwise; 0 means control_period.
+  /// The smooth switching functions size their layers on max(control_period, measurement_period).
+  double measurement_period = 0.0;
+  Switching switching = Switching::Saturation;  ///< function replacing sign() (laws.h); Sign = the paper's laws
+  double layer_margin = 2.0;  ///< m: parameter mismatch (true / believed loop gain) the layers tolerate, >= 1
+  double sta_L = 1.0;         ///< super-twisting: bound L on the disturbance's derivative [px/s^2], > 0
+  /// Smooth modes: the terminal phase starts once the scheduled distance falls below this [m], > 0.
+  double arrival_distance = 0.01;
+  /// The drive the smooth layers are sized for (robot/actuator.h): first-order lag tau [s] and
+  /// angular acceleration limit [rad/s^2], each >= 0, 0 = none.
+  double actuator_lag = 0.0;
+  double max_w_rate = 0.0;
   bool depth_correction = false;      ///< enable step 2 (depth from the third view)
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
@@ -125,6 +138,11 @@ struct EpipoleMeasurement {
   bool rotation_only = false;
   double phi = 0.0;        ///< with rotation_only: heading relative to the target view [rad]
   ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
+  /// Time the measurement was taken [s] (the camera frame's); negative: unknown, taken as the
+  /// current time. The smooth switching modes evaluate the references at this time, so that a
+  /// measurement held between frames gives a command held between frames (sampled-data control at
+  /// the camera rate) instead of a sawtooth driven by the references' motion.
+  double time_s = -1.0;
 };
 
 class EpipolarSmcTask {
@@ -163,8 +181,17 @@ public:
   Law getLaw() const { return law_; }
   /// The last command [v (m/s), w (rad/s)] (what computeControlLaw() returned).
   const vpColVector& getCommand() const { return u_; }
-  /// Boundary-layer width used in the terminal phase [px].
+  /// Boundary-layer width used in the terminal phase [px] (at cos^2(phi - psi) = 1): sign,
+  /// max(Phi_0, alpha_e N dt); smooth modes, max(Phi_0, m alpha_e N T) with T = samplingPeriod().
   double terminalBoundaryLayer() const;
+  /// Period T the smooth layers are sized on [s]: max(control_period, measurement_period) + 4 tau
+  /// (laws.h loopPeriod).
+  double samplingPeriod() const;
+  /// The rotation layers' period [s]: samplingPeriod() + N / max_w_rate (with a rate limit).
+  double rotationPeriod() const;
+  /// Distance the smooth modes use in (9) and in the layers at time t [s]: d_e scheduled along the
+  /// references (laws.h scheduledDepth); d_e itself with Switching::Sign.
+  double scheduledDistance(double t) const;
 
   /// The step in force at the last computeControlLaw() (Step::Epipoles before any).
   Step getStep() const { return step_; }
@@ -192,6 +219,16 @@ private:
   bool initialized_ = false;
   bool arrived_ = false;
   bool stopped_ = false;
+  // Smooth switching (Switching::Saturation, Switching::SuperTwisting).
+  /// (14) with the switching function in force; \p d the distance used in (9).
+  robot::Twist decouplingStep(const LawInputs& in, double d);
+  /// (15) with the switching function in force.
+  robot::Twist boundedStep(const LawInputs& in, double d);
+  /// The switching terms sigma_c, sigma_t of (14) for the smooth modes (advances the super-twisting state).
+  void smoothSigmas(const LawInputs& in, double& sigma_c, double& sigma_t);
+  /// Terminal rotation on the error e (e_cx - e_tx, or alpha tan(phi) rotation-only) [px].
+  robot::Twist terminalStep(double e);
+  SuperTwisting sta_c_, sta_t_, sta_term_;
   // Step 2 (depth correction).
   /// Step 2's command from this step's phi_hat_ and sz_ (set by computeControlLaw); \p third_view:
   /// the third view was valid and finite (else hold).

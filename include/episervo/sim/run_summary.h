@@ -2,6 +2,7 @@
 /// \file run_summary.h
 /// \brief Statistics of a run (the content of summary.json), accumulated step by step.
 
+#include <cmath>
 #include <string>
 
 #include "episervo/sim/faults.h"
@@ -9,6 +10,40 @@
 
 namespace episervo {
 namespace sim {
+
+/// Chattering of one command signal u_0, u_1, ... (one value per row), README "summary.json keys":
+///  - a **reversal** is a row whose value is outside the dead zone (|u_k| > dead_zone) with the sign
+///    opposite to the last value outside it; rows inside the dead zone are skipped, so
+///    +, 0, 0, - is one reversal and +, 0, + none (a stop is not a reversal, going back is);
+///  - the **total variation** is the sum over rows k >= 1 of |u_k - u_{k-1}|.
+struct ReversalCounter {
+  static constexpr double kDeadZone = 1e-3;  ///< [m/s] or [rad/s]
+  long reversals = 0;
+  double total_variation = 0.0;
+  void add(double u) {
+    if (has_prev_) total_variation += std::fabs(u - prev_);
+    prev_ = u;
+    has_prev_ = true;
+    const int s = u > kDeadZone ? 1 : (u < -kDeadZone ? -1 : 0);
+    if (s == 0) return;
+    if (last_sign_ != 0 && s != last_sign_) ++reversals;
+    last_sign_ = s;
+  }
+
+private:
+  double prev_ = 0.0;
+  bool has_prev_ = false;
+  int last_sign_ = 0;
+};
+
+/// Reversals and total variation of v and w.
+struct CommandChattering {
+  ReversalCounter v, w;
+  void add(const robot::Twist& u) {
+    v.add(u.v);
+    w.add(u.w);
+  }
+};
 
 struct RunSummary {
   std::string scenario;
@@ -20,6 +55,8 @@ struct RunSummary {
   double max_abs_w_radps = 0.0;    ///< max |w| applied [rad/s]
   double max_abs_v_cmd_mps = 0.0;  ///< max |v| asked by the law [m/s]
   double max_abs_w_cmd_radps = 0.0;///< max |w| asked by the law [rad/s]
+  CommandChattering applied_chattering;    ///< of what the robot did (v_mps, w_radps)
+  CommandChattering commanded_chattering;  ///< of what the law asked (v_cmd_mps, w_cmd_radps)
   double bounded_law_fraction = 0.0;  ///< fraction of rows under (15) (bounded or terminal)
   long law_switches = 0;           ///< changes of the law in force between consecutive rows
   long hold_steps = 0;             ///< rows with no valid measurement

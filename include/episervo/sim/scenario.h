@@ -38,6 +38,9 @@ struct RobotConfig {
   geometry::Pose2 initial_pose{-3.0, -8.0, -30.0 * kDegToRad};
   double max_v_mps = 1.2;    ///< |v| saturation [m/s]
   double max_w_radps = 2.0;  ///< |w| saturation [rad/s]
+  double max_a_mps2 = 0.0;        ///< |dv/dt| limit [m/s^2]; 0: none
+  double max_alpha_radps2 = 0.0;  ///< |dw/dt| limit [rad/s^2]; 0: none
+  double actuator_tau_s = 0.0;    ///< time constant of the drive's first-order lag [s]; 0: none
 };
 
 struct CameraConfig {
@@ -68,6 +71,12 @@ struct EpipolesConfig {
 };
 
 struct ControllerConfig {
+  /// The function that replaces sign() in (12), (15) and the terminal phase (control/laws.h).
+  enum class Switching { Sign, Saturation, SuperTwisting };
+  Switching switching = Switching::Saturation;  ///< `sign` (the paper's laws), `saturation`, `super_twisting`
+  double layer_margin = 2.0;  ///< smooth modes: parameter mismatch the boundary layers tolerate, >= 1
+  double sta_L_pxps2 = 1.0;   ///< super_twisting: bound L on the disturbance's derivative [px/s^2], > 0
+  double arrival_distance_m = 0.01;  ///< smooth modes: terminal phase once the scheduled distance is below this [m], > 0
   double focal_mm = 6.0;  ///< focal length the controller believes [mm]; alpha_x,e = focal_mm / camera.pixel_mm
   double d_m = 12.0;      ///< distance to the target the controller believes (d_e in (9)) [m], > 0
   double T_s = 100.0;     ///< time to drive the epipoles to zero, T in (18) [s]

@@ -3,8 +3,8 @@
 /// \brief Simulation: the closed loop of one scenario, period by period.
 ///
 /// Per control period k (t = k dt): measure the epipoles at the true pose, let the task
-/// compute (v, w), clip them to the actuator limits, record the step, integrate (4)
-/// exactly over dt. No file I/O, no clock: observers receive each StepRecord and the
+/// compute (v, w), pass them through the drive (robot/actuator.h: velocity saturation,
+/// acceleration limit, lag), record the step, integrate (4) over dt with the drive's output. No file I/O, no clock: observers receive each StepRecord and the
 /// caller writes what it wants.
 ///
 /// Epipole source (`epipoles.source`):
@@ -28,6 +28,7 @@
 #include <memory>
 
 #include "episervo/control/epipolar_smc_task.h"
+#include "episervo/robot/actuator.h"
 #include "episervo/sim/faults.h"
 #include "episervo/sim/run_summary.h"
 #include "episervo/sim/scenario.h"
@@ -41,6 +42,11 @@ class EpipoleSensor;
 
 /// The task parameters a scenario implies (controller.* with alpha_x,e = controller.focal_mm / camera.pixel_mm).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
+
+/// Longest interval between two measurements [s]: sim.dt_s with analytic epipoles; with camera
+/// frames (estimated source, or analytic with a frame fault), ceil((1/camera.rate_hz + 2 J)/dt) dt,
+/// J = faults.period_jitter_s (a frame is taken at the first control period at or after it is due).
+double measurementPeriod(const Scenario& scenario);
 
 class Simulation {
 public:
@@ -83,7 +89,7 @@ private:
 
   Scenario scenario_;
   control::EpipolarSmcTask task_;
-  robot::ActuatorLimits limits_;
+  robot::Actuator actuator_;
   geometry::Pose2 pose_;
   long k_ = 0;
   long steps_ = 0;

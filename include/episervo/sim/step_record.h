@@ -47,7 +47,8 @@ struct StepRecord {
   double psi = 0.0;              ///< psi recovered from the epipoles [rad]
   double phi_minus_psi = 0.0;    ///< phi - psi recovered from the epipoles [rad]
   robot::Twist commanded;        ///< what the law asked [m/s, rad/s]
-  robot::Twist applied;          ///< after the actuator limits [m/s, rad/s]
+  robot::Twist drive;            ///< the drive's input: after velocity saturation and acceleration limit [m/s, rad/s]
+  robot::Twist applied;          ///< what the robot did: its velocity's mean over [t, t + dt), after the lag [m/s, rad/s]
   control::Law law = control::Law::Hold;
   EstimateRecord estimate;       ///< estimated source: the frame's statistics (held between frames)
   std::uint32_t faults = 0;      ///< FaultBit bits (sim/faults.h) of the frame due at this step

@@ -5,6 +5,9 @@ robot:
   initial_pose: [7, -18, 9]
   max_v_mps: 0.9
   max_w_radps: 1.5
+  max_a_mps2: 0.4
+  max_alpha_radps2: 1.8
+  actuator_tau_s: 0.04
 camera:
   focal_mm: 5.5
   pixel_mm: 0.012
@@ -41,6 +44,10 @@ controller:
   depth_M_mps: 0.4
   depth_boundary_layer_m: 0.15
   depth_min_bearing_rad: 0.07
+  switching: super_twisting
+  layer_margin: 1.5
+  sta_L_pxps2: 2
+  arrival_distance_m: 0.02
 sim:
   dt_s: 0.02
   duration_s: 90

@@ -48,6 +48,9 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.robot.initial_pose.phi, b.robot.initial_pose.phi);
   EXPECT_EQ(a.robot.max_v_mps, b.robot.max_v_mps);
   EXPECT_EQ(a.robot.max_w_radps, b.robot.max_w_radps);
+  EXPECT_EQ(a.robot.max_a_mps2, b.robot.max_a_mps2);
+  EXPECT_EQ(a.robot.max_alpha_radps2, b.robot.max_alpha_radps2);
+  EXPECT_EQ(a.robot.actuator_tau_s, b.robot.actuator_tau_s);
   EXPECT_EQ(a.camera.focal_mm, b.camera.focal_mm);
   EXPECT_EQ(a.camera.pixel_mm, b.camera.pixel_mm);
   EXPECT_EQ(a.camera.image_size_px, b.camera.image_size_px);
@@ -75,6 +78,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.depth_M_mps, b.controller.depth_M_mps);
   EXPECT_EQ(a.controller.depth_boundary_layer_m, b.controller.depth_boundary_layer_m);
   EXPECT_EQ(a.controller.depth_min_bearing_rad, b.controller.depth_min_bearing_rad);
+  EXPECT_EQ(a.controller.switching, b.controller.switching);
+  EXPECT_EQ(a.controller.layer_margin, b.controller.layer_margin);
+  EXPECT_EQ(a.controller.sta_L_pxps2, b.controller.sta_L_pxps2);
+  EXPECT_EQ(a.controller.arrival_distance_m, b.controller.arrival_distance_m);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.min_parallax_ratio, b.epipoles.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.min_parallax_px, b.epipoles.min_parallax_px);

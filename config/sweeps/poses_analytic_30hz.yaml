@@ -1,0 +1,18 @@
+# The 200 poses of poses_analytic.yaml (same seed: the same draws) at the camera rate,
+# dt = 1/30 s, analytic epipoles, the default controller (controller.switching: saturation), 120 s.
+# Success: |x| <= 1 cm and |phi| <= 0.5 deg at the end.
+#   episervo sweep config/sweeps/poses_analytic_30hz.yaml       # -> out/poses_analytic_30hz/
+name: poses_analytic_30hz
+base: ../scenarios/default.yaml
+trials: 200
+seed: 1
+vary:
+  # per component [x_m, z_m, phi_deg]: x in [-8, 8] m, z in [-25, -6] m, phi in [-30, 30] deg
+  robot.initial_pose: {uniform: [[-8, -25, -30], [8, -6, 30]]}
+set:
+  epipoles.source: analytic
+  sim.dt_s: 0.0333333333333333
+  sim.duration_s: 120
+success:
+  max_abs_x_m: 0.01
+  max_abs_phi_deg: 0.5
