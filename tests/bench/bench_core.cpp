@@ -52,10 +52,13 @@ std::array<ec::EpipoleMeasurement, kStates> measurements(const std::array<eg::Po
   return out;
 }
 
-/// The task's cost at the states of one law; \p t selects the terminal phase (t > T).
+/// The task's cost at the states of one law; \p t selects the terminal phase (t > T); range(0)
+/// the switching function (0 sign, 1 saturation, 2 super_twisting).
 void runControlLaw(benchmark::State& state, double heading_offset_deg, double t, ec::Law expected) {
   const auto ms = measurements(poses(heading_offset_deg, 3));
-  ec::EpipolarSmcTask task;  // the paper's gains
+  ec::EpipolarSmcParams params;  // the paper's gains
+  params.switching = static_cast<ec::Switching>(state.range(0));
+  ec::EpipolarSmcTask task(params);
   ec::EpipoleMeasurement m0;
   m0.e = eg::analyticEpipoles(eg::Pose2{-3.0, -8.0, -30.0 * kDeg}, kAlpha);
   m0.branch = eg::analyticBranch(eg::Pose2{-3.0, -8.0, -30.0 * kDeg});
@@ -76,9 +79,9 @@ void runControlLaw(benchmark::State& state, double heading_offset_deg, double t,
 void BM_ComputeControlLaw_Decoupling(benchmark::State& state) { runControlLaw(state, 15.0, 30.0, ec::Law::Decoupling); }
 void BM_ComputeControlLaw_Bounded(benchmark::State& state) { runControlLaw(state, 0.0, 30.0, ec::Law::Bounded); }
 void BM_ComputeControlLaw_Terminal(benchmark::State& state) { runControlLaw(state, 15.0, 110.0, ec::Law::Terminal); }
-BENCHMARK(BM_ComputeControlLaw_Decoupling);
-BENCHMARK(BM_ComputeControlLaw_Bounded);
-BENCHMARK(BM_ComputeControlLaw_Terminal);
+BENCHMARK(BM_ComputeControlLaw_Decoupling)->DenseRange(0, 2)->ArgName("switching");
+BENCHMARK(BM_ComputeControlLaw_Bounded)->DenseRange(0, 2)->ArgName("switching");
+BENCHMARK(BM_ComputeControlLaw_Terminal)->DenseRange(0, 2)->ArgName("switching");
 
 void BM_AnalyticEpipoles(benchmark::State& state) {
   const auto ps = poses(15.0, 5);

@@ -96,7 +96,7 @@ TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
   // Step 2 never makes the depth error worse, and corrects it where step 1 left a real one.
   EXPECT_LE(std::fabs(f.z), std::fabs(b.summary.final_pose.z) + 1e-9);
   // (A precondition, not a bound: step 1 must leave a real depth error for step 2 to correct.
-  // The default switching (saturation) leaves 2.1 m at (-2, -25, -5 deg) and 0.94 m at
+  // The default switching (saturation) leaves 1.75 m at (-2, -25, -5 deg) and 0.94 m at
   // (8, -15, -25 deg); the paper's sign law 2.8 m and more than 1 m.)
   if (p.leaves_depth) {
     EXPECT_GT(std::fabs(b.summary.final_pose.z), 0.5) << "step 1 alone";

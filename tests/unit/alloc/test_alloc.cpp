@@ -329,9 +329,17 @@ ec::EpipoleMeasurement measure(const eg::Pose2& pose, double alpha = 600.0) {
 }
 
 // computeControlLaw under every law: decoupling, bounded (on the singularity), terminal (t > T,
-// and after arrival), hold (invalid and non-finite measurements); 100 000 calls after one warm-up round.
-TEST(Allocations, ComputeControlLawAllocatesNothingAfterWarmUp) {
-  ec::EpipolarSmcTask task;
+// and after arrival), hold (invalid and non-finite measurements); 100 000 calls after one warm-up
+// round; with each switching function (controller.switching: sign, saturation, super_twisting).
+class AllocationsBySwitching : public ::testing::TestWithParam<ec::Switching> {};
+
+TEST_P(AllocationsBySwitching, ComputeControlLawAllocatesNothingAfterWarmUp) {
+  ec::EpipolarSmcParams params;
+  params.switching = GetParam();
+  params.measurement_period = 0.04;
+  params.actuator_lag = 0.05;
+  params.max_w_rate = 2.0;
+  ec::EpipolarSmcTask task(params);
   task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}));
   const eg::Pose2 decoupling{-3.0, -8.0, -30.0 * kDeg};
   const eg::Pose2 bounded{-3.0, -8.0, std::atan2(-3.0, 8.0)};  // camera axis through the target
@@ -369,6 +377,12 @@ TEST(Allocations, ComputeControlLawAllocatesNothingAfterWarmUp) {
                                 << firstAllocationStack();
 }
 
+INSTANTIATE_TEST_SUITE_P(Switching, AllocationsBySwitching,
+                         ::testing::Values(ec::Switching::Sign, ec::Switching::Saturation, ec::Switching::SuperTwisting),
+                         [](const ::testing::TestParamInfo<ec::Switching>& info) {
+                           return std::string(ec::toString(info.param));
+                         });
+
 es::Scenario analyticScenario(const eg::Pose2& pose) {
   es::Scenario sc;
   sc.robot.initial_pose = pose;
@@ -377,26 +391,38 @@ es::Scenario analyticScenario(const eg::Pose2& pose) {
 
 // The whole loop of Simulation::step with one preallocated StepRecord: Fig. 2 (a, b, c) and
 // Fig. 4 (a singular start), analytic epipoles, 120 s at 10 ms; the first 10 periods are warm-up.
+// The paper's law with the plain saturation, and the default (saturation) through the small
+// robot's drive (acceleration limits and lag).
 TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
   const eg::Pose2 starts[] = {{-3.0, -8.0, -30.0 * kDeg},
                               {-4.0, -14.0, 0.0},
                               {7.0, -18.0, 9.0 * kDeg},
                               {-5.0, -12.0, std::atan2(-5.0, 12.0)}};
   for (const auto& start : starts) {
-    es::Simulation sim(analyticScenario(start));
-    es::StepRecord r;
-    for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
-    Counters counted;
-    long steps = 0;
-    {
-      Counting counting;
-      while (sim.step(r)) ++steps;
-      counted = counting.counters();
+    for (bool paper : {true, false}) {
+      es::Scenario sc = analyticScenario(start);
+      if (paper) {
+        sc.controller.switching = es::ControllerConfig::Switching::Sign;
+      } else {
+        sc.robot.max_a_mps2 = 0.3;
+        sc.robot.max_alpha_radps2 = 2.0;
+        sc.robot.actuator_tau_s = 0.05;
+      }
+      es::Simulation sim(sc);
+      es::StepRecord r;
+      for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
+      Counters counted;
+      long steps = 0;
+      {
+        Counting counting;
+        while (sim.step(r)) ++steps;
+        counted = counting.counters();
+      }
+      EXPECT_EQ(steps, 12001 - 10);
+      EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg << "): "
+                                    << counted.news << " operator new, " << counted.mallocs << " malloc\n"
+                                    << firstAllocationStack();
     }
-    EXPECT_EQ(steps, 12001 - 10);
-    EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg << "): "
-                                  << counted.news << " operator new, " << counted.mallocs << " malloc\n"
-                                  << firstAllocationStack();
   }
 }
 

@@ -354,8 +354,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 11 + controller 16 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 59u);
+  // name, scene + robot 6 + camera 6 + epipoles 11 + controller 20 + sim 6 + output 4 + faults 11
+  EXPECT_EQ(docs.size(), 66u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -368,7 +368,8 @@ TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
                            "epipoles.estimator", "controller.focal_mm", "controller.d_m", "controller.T_s",
                            "controller.Th_rad", "controller.kc", "controller.kt", "controller.kc_sm",
                            "controller.kt_sm", "controller.M", "controller.N", "sim.dt_s", "sim.duration_s",
-                           "sim.seed", "output.images"}) {
+                           "sim.seed", "output.images", "controller.switching", "robot.max_a_mps2",
+                           "robot.max_alpha_radps2", "robot.actuator_tau_s"}) {
     EXPECT_EQ(names.count(name), 1u) << name;
   }
 }
@@ -382,6 +383,11 @@ TEST(KeyDocs, DefaultsMatchThePaper) {
   EXPECT_EQ(defaults["controller.Th_rad"], "0.03");
   EXPECT_EQ(defaults["epipoles.source"], "analytic");
   EXPECT_EQ(defaults["output.images"], "off");
+  // Issue 13: the chattering-free default; the drive's limits off (the paper's runs unchanged).
+  EXPECT_EQ(defaults["controller.switching"], "saturation");
+  EXPECT_EQ(defaults["robot.max_a_mps2"], "0");
+  EXPECT_EQ(defaults["robot.max_alpha_radps2"], "0");
+  EXPECT_EQ(defaults["robot.actuator_tau_s"], "0");
 }
 
 TEST(KeyDocs, EachDocumentedDefaultIsAcceptedByItsKey) {
