@@ -134,12 +134,15 @@ double EpipolarSmcTask::rotationPeriod() const {
   return loopPeriod(p.control_period, p.measurement_period, p.actuator_lag, p.N, p.max_w_rate);
 }
 
-double EpipolarSmcTask::scheduledDistance(double t) const {
+double EpipolarSmcTask::scheduledDistance(double t, double etx) const {
   const EpipolarSmcParams& p = params_;
   if (p.switching == Switching::Sign) return p.d;
-  const EpipoleReference r = traj_.at(t);
   const double etx0 = traj_.amplitudeTarget(), ecx0 = traj_.amplitudeCurrent();
-  const double g = etx0 != 0.0 ? r.etx / etx0 : 1.0;
+  if (etx0 == 0.0) return p.d;  // no lateral offset at the start: nothing to schedule on
+  // Progress along the references: the slower of the time's and the measured lateral epipole's
+  // (a robot that lags, e.g. after holding, is not taken closer than its e_tx says).
+  double g = traj_.at(t).etx / etx0;
+  if (std::isfinite(etx)) g = std::max(g, std::clamp(etx / etx0, 0.0, 1.0));
   // Floored at the arrival distance, below which the terminal phase is in force.
   return scheduledDepth(p.d, g, etx0, ecx0, p.alpha_x, p.arrival_distance);
 }
@@ -269,7 +272,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   if (!m.branch.current_behind_target) arrived_ = true;
   // Smooth modes: arrived by the schedule once d_hat < arrival_distance (the tracked references
   // bring d to 0 as g^r, before T when r is large; the layers are sized on d_hat).
-  const double d_hat = scheduledDistance(t_ref);
+  const double d_hat = scheduledDistance(t_ref, m.e.etx);
   if (p.switching != Switching::Sign && d_hat <= p.arrival_distance) arrived_ = true;
   if (t > p.T || arrived_) {
     // Terminal phase: v = 0; rotate in place until e_cx = e_tx, which holds iff phi = 0

@@ -96,7 +96,7 @@ TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
   // Step 2 never makes the depth error worse, and corrects it where step 1 left a real one.
   EXPECT_LE(std::fabs(f.z), std::fabs(b.summary.final_pose.z) + 1e-9);
   // (A precondition, not a bound: step 1 must leave a real depth error for step 2 to correct.
-  // The default switching (saturation) leaves 1.75 m at (-2, -25, -5 deg) and 0.94 m at
+  // The default switching (saturation) leaves 1.6 m at (-2, -25, -5 deg) and 0.89 m at
   // (8, -15, -25 deg); the paper's sign law 2.8 m and more than 1 m.)
   if (p.leaves_depth) {
     EXPECT_GT(std::fabs(b.summary.final_pose.z), 0.5) << "step 1 alone";
@@ -118,7 +118,7 @@ TEST(DepthAnalyticShortT, CorrectsTheDepthStepOneLeaves) {
   with.controller.T_s = without.controller.T_s = 30.0;
   with.sim.duration_s = without.sim.duration_s = 60.0;
   const Outcome a = runScenario(with), b = runScenario(without);
-  // Precondition: step 1 leaves a real depth error (saturation 2.1 m, sign more than 3 m).
+  // Precondition: step 1 leaves a real depth error (saturation 2.08 m, sign 3.25 m).
   EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.5);
   // What is left is the lateral error of step 1 seen along the bearing from C0: |x| |z0 / x0|.
   EXPECT_LE(std::fabs(a.summary.final_pose.z), std::fabs(a.summary.final_pose.x) * 15.0 / 8.0 + 0.01);

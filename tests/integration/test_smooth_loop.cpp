@@ -223,6 +223,20 @@ TEST(SmoothEstimated, NoisyTerminalHeadingStaysWithinAThirdOfADegreeWithoutALimi
               smooth.late_max_phi / kDeg, ac_smooth, sign.late_max_phi / kDeg, ac_sign);
 }
 
+// A 15 s hold during the final approach (frozen analytic frames, refused: zero command from
+// t = 70 s): the schedule waits for the robot's measured progress, so the arrival is not latched
+// while it is still 0.3 m out (with the time's progress alone it ended 1.14 cm off; sign 1.4 mm).
+TEST(SmoothFaults, AHoldInTheFinalApproachDoesNotEndTheServoEarly) {
+  const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/fig2_a.yaml"),
+                                            {"controller.switching=saturation", "faults.freeze_start_s=70",
+                                             "faults.freeze_duration_s=15"});
+  const Outcome o = run(sc);
+  EXPECT_GE(o.summary.hold_steps, 1400);
+  EXPECT_LE(std::fabs(o.summary.final_pose.x), 0.01);
+  EXPECT_LE(std::fabs(o.summary.final_pose.phi), 0.5 * kDeg);
+  EXPECT_LE(o.max_z, 0.0);
+}
+
 // A quarter of the 200-pose sweep at dt = 1/30 s (trials 0, 4, 8, ...; the whole sweep: README).
 TEST(SmoothSweep, QuarterOfThe200PosesAt30HzSucceeds) {
   const std::string out = (std::filesystem::temp_directory_path() / "episervo_smooth_sweep_30hz").string();

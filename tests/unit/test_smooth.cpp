@@ -365,8 +365,10 @@ TEST(Switching, ScheduledArrivalStartsTheTerminalPhase) {
     ctl::EpipolarSmcTask task(p);
     task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}));  // r = 2.25: d_hat = 1 cm near t = 92 s
     double t_arrival = -1.0;
+    // Nearly at the target, e_tx = 2 px: the measured progress is ahead of the time's, which decides.
+    const geo::Pose2 near{-0.00001, -0.003, 0.1 * kDeg};
     for (double t = 80.0; t < 99.0; t += 0.01) {
-      task.computeControlLaw(t, measure({-0.0001, -0.003, 0.1 * kDeg}));
+      task.computeControlLaw(t, measure(near));
       if (task.getLaw() == ctl::Law::Terminal) {
         t_arrival = t;
         break;
@@ -377,12 +379,29 @@ TEST(Switching, ScheduledArrivalStartsTheTerminalPhase) {
       continue;
     }
     ASSERT_GT(t_arrival, 0.0);
-    EXPECT_LE(task.scheduledDistance(t_arrival), 0.01);
-    EXPECT_GT(task.scheduledDistance(t_arrival - 0.01), 0.01);
+    const double etx = measure(near).e.etx;
+    EXPECT_LE(task.scheduledDistance(t_arrival, etx), 0.01);
+    EXPECT_GT(task.scheduledDistance(t_arrival - 0.01, etx), 0.01);
     EXPECT_TRUE(task.hasArrived());
     task.computeControlLaw(t_arrival + 1.0, measure({-0.5, -3.0, -10.0 * kDeg}));
     EXPECT_EQ(task.getLaw(), ctl::Law::Terminal);
   }
+}
+
+// The schedule's progress is the slower of the time's and the measured e_tx's: a robot that lags
+// (held, slow drive) keeps the distance its lateral epipole says; one ahead keeps the time's.
+TEST(Switching, ScheduledDistanceFollowsTheSlowerOfTimeAndMeasuredProgress) {
+  ctl::EpipolarSmcTask task;
+  task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}));
+  const double etx0 = task.getReferenceTrajectory().amplitudeTarget();  // 225 px
+  const double t = 80.0, g = task.getReferenceTrajectory().at(t).etx / etx0;
+  const double by_time = task.scheduledDistance(t);
+  EXPECT_NEAR(by_time, ctl::scheduledDepth(12.0, g, etx0, task.getReferenceTrajectory().amplitudeCurrent(), kAlpha, 0.01),
+              1e-12);
+  EXPECT_EQ(task.scheduledDistance(t, 0.5 * g * etx0), by_time);  // ahead: the time's
+  EXPECT_GT(task.scheduledDistance(t, 3.0 * g * etx0), 10.0 * by_time);  // behind: its own
+  EXPECT_EQ(task.scheduledDistance(t, -5.0), by_time);            // past zero: the time's
+  EXPECT_EQ(task.scheduledDistance(t, 2.0 * etx0), 12.0);         // back at the start: d_e
 }
 
 TEST(Switching, ParametersAreValidated) {

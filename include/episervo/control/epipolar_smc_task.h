@@ -55,6 +55,8 @@
 /// axis (|atan(e_tx(0)/alpha)| < depth_min_bearing) the third view carries no depth information:
 /// step 2 never starts (Step::DepthUnobservable) and step 1's terminal behaviour is kept.
 
+#include <limits>
+
 #include <visp3/core/vpColVector.h>
 
 #include "episervo/control/depth_correction.h"
@@ -189,9 +191,10 @@ public:
   double samplingPeriod() const;
   /// The rotation layers' period [s]: samplingPeriod() + N / max_w_rate (with a rate limit).
   double rotationPeriod() const;
-  /// Distance the smooth modes use in (9) and in the layers at time t [s]: d_e scheduled along the
-  /// references (laws.h scheduledDepth); d_e itself with Switching::Sign.
-  double scheduledDistance(double t) const;
+  /// Distance the smooth modes use in (9), in the layers and for the arrival [m]: d_e scheduled along
+  /// the references (laws.h scheduledDepth) at the progress g = max(g(t), e_tx / e^d_tx(0)) (the
+  /// slower of the time t [s] and the measured e_tx [px], if finite); d_e itself with Switching::Sign.
+  double scheduledDistance(double t, double etx = std::numeric_limits<double>::quiet_NaN()) const;
 
   /// The step in force at the last computeControlLaw() (Step::Epipoles before any).
   Step getStep() const { return step_; }
