@@ -9,39 +9,8 @@ namespace episervo {
 namespace control {
 
 namespace {
-void require(bool ok, const char* member, const char* expected) {
-  if (!ok) throw std::invalid_argument(std::string("EpipolarSmcParams::") + member + ": expected " + expected);
-}
 bool finite(const geometry::Epipoles& e) { return std::isfinite(e.ecx) && std::isfinite(e.etx); }
 }  // namespace
-
-void EpipolarSmcParams::validate() const {
-  require(std::isfinite(alpha_x) && alpha_x > 0.0, "alpha_x", "> 0");
-  require(std::isfinite(d) && d > 0.0, "d", "> 0");
-  require(std::isfinite(T) && T > 0.0, "T", "> 0");
-  require(std::isfinite(Th) && Th > 0.0 && Th < M_PI / 2.0, "Th", "in (0, pi/2)");
-  require(std::isfinite(kc) && kc > 0.0, "kc", "> 0");
-  require(std::isfinite(kt) && kt > 0.0, "kt", "> 0");
-  require(std::isfinite(kc_sm) && kc_sm > 0.0, "kc_sm", "> 0");
-  require(std::isfinite(kt_sm) && kt_sm > 0.0, "kt_sm", "> 0");
-  require(std::isfinite(M) && M > 0.0, "M", "> 0");
-  require(std::isfinite(N) && N > 0.0, "N", "> 0");
-  require(std::isfinite(singular_amplitude) && singular_amplitude >= 0.0, "singular_amplitude", ">= 0");
-  require(std::isfinite(boundary_layer) && boundary_layer >= 0.0, "boundary_layer", ">= 0");
-  require(std::isfinite(control_period) && control_period > 0.0, "control_period", "> 0");
-  require(std::isfinite(measurement_period) && measurement_period >= 0.0, "measurement_period", ">= 0");
-  require(std::isfinite(layer_margin) && layer_margin >= 1.0, "layer_margin", ">= 1");
-  require(std::isfinite(sta_L) && sta_L > 0.0, "sta_L", "> 0");
-  require(std::isfinite(arrival_distance) && arrival_distance > 0.0, "arrival_distance", "> 0");
-  require(std::isfinite(actuator_lag) && actuator_lag >= 0.0, "actuator_lag", ">= 0");
-  require(std::isfinite(max_w_rate) && max_w_rate >= 0.0, "max_w_rate", ">= 0");
-  require(switching == Switching::Sign || switching == Switching::Saturation || switching == Switching::SuperTwisting,
-          "switching", "sign, saturation or super_twisting");
-  require(std::isfinite(Mz) && Mz > 0.0, "Mz", "> 0");
-  require(std::isfinite(depth_boundary_layer) && depth_boundary_layer > 0.0, "depth_boundary_layer", "> 0");
-  require(std::isfinite(depth_min_bearing) && depth_min_bearing > 0.0 && depth_min_bearing < M_PI / 2.0,
-          "depth_min_bearing", "in (0, pi/2)");
-}
 
 const char* toString(Law law) {
   switch (law) {

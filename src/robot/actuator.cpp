@@ -15,15 +15,13 @@ double rateLimit(double u, double prev, double rate, double dt) {
 }
 }  // namespace
 
-Actuator::Actuator(const ActuatorParams& params, double dt) : params_(params), dt_(dt) {
+Actuator::Actuator(const ActuatorLimits& limits, double dt) : limits_(limits), dt_(dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("Actuator: dt must be > 0");
-  if (!(params.max_a >= 0.0) || !(params.max_alpha >= 0.0) || !(params.tau >= 0.0) || !std::isfinite(params.max_a) ||
-      !std::isfinite(params.max_alpha) || !std::isfinite(params.tau))
-    throw std::invalid_argument("Actuator: max_a, max_alpha and tau must be finite and >= 0");
-  if (params.tau > 0.0) {
-    decay_ = std::exp(-dt / params.tau);
+  limits.validate();
+  if (limits.tau > 0.0) {
+    decay_ = std::exp(-dt / limits.tau);
     // (tau/dt)(1 - e^{-dt/tau}) = (1 - e^{-x}) / x, x = dt/tau, with -expm1 for accuracy at small x.
-    const double x = dt / params.tau;
+    const double x = dt / limits.tau;
     mean_ = -std::expm1(-x) / x;
   }
 }
@@ -35,11 +33,11 @@ void Actuator::reset() {
 
 ActuatorStep Actuator::step(const Twist& commanded) {
   ActuatorStep out;
-  const Twist sat = params_.limits.apply(commanded);
-  out.drive.v = rateLimit(sat.v, u_prev_.v, params_.max_a, dt_);
-  out.drive.w = rateLimit(sat.w, u_prev_.w, params_.max_alpha, dt_);
+  const Twist sat = limits_.apply(commanded);
+  out.drive.v = rateLimit(sat.v, u_prev_.v, limits_.max_a, dt_);
+  out.drive.w = rateLimit(sat.w, u_prev_.w, limits_.max_alpha, dt_);
   u_prev_ = out.drive;
-  if (params_.tau > 0.0) {
+  if (limits_.tau > 0.0) {
     out.applied.v = out.drive.v + (q_.v - out.drive.v) * mean_;
     out.applied.w = out.drive.w + (q_.w - out.drive.w) * mean_;
     q_.v = out.drive.v + (q_.v - out.drive.v) * decay_;

@@ -22,53 +22,25 @@ double measurementPeriod(const Scenario& sc) {
 }
 
 control::EpipolarSmcParams taskParameters(const Scenario& sc) {
-  control::EpipolarSmcParams p;
-  const ControllerConfig& c = sc.controller;
-  p.alpha_x = c.focal_mm / sc.camera.pixel_mm;
-  p.d = c.d_m;
-  p.T = c.T_s;
-  p.Th = c.Th_rad;
-  p.kc = c.kc;
-  p.kt = c.kt;
-  p.kc_sm = c.kc_sm;
-  p.kt_sm = c.kt_sm;
-  p.M = c.M;
-  p.N = c.N;
-  p.singular_amplitude = c.singular_ecx_px;
-  p.boundary_layer = c.boundary_layer_px;
+  control::EpipolarSmcParams p = sc.controller.smc;
+  p.alpha_x = sc.believedAlphaX();
   p.control_period = sc.sim.dt_s;
-  p.depth_correction = c.depth_correction;
-  p.Mz = c.depth_M_mps;
-  p.depth_boundary_layer = c.depth_boundary_layer_m;
-  p.depth_min_bearing = c.depth_min_bearing_rad;
-  using W = ControllerConfig::Switching;
-  p.switching = c.switching == W::Sign ? control::Switching::Sign
-                : c.switching == W::SuperTwisting ? control::Switching::SuperTwisting
-                                                  : control::Switching::Saturation;
-  p.layer_margin = c.layer_margin;
-  p.sta_L = c.sta_L_pxps2;
-  p.arrival_distance = c.arrival_distance_m;
   p.measurement_period = measurementPeriod(sc);
-  p.actuator_lag = sc.robot.actuator_tau_s;
-  p.max_w_rate = sc.robot.max_alpha_radps2;
+  p.actuator_lag = sc.robot.limits.tau;
+  p.max_w_rate = sc.robot.limits.max_alpha;
   return p;
 }
 
 namespace {
-robot::ActuatorParams actuatorParameters(const Scenario& sc) {
-  sc.validate();
-  robot::ActuatorParams a;
-  a.limits.max_v = sc.robot.max_v_mps;
-  a.limits.max_w = sc.robot.max_w_radps;
-  a.max_a = sc.robot.max_a_mps2;
-  a.max_alpha = sc.robot.max_alpha_radps2;
-  a.tau = sc.robot.actuator_tau_s;
-  return a;
+/// The scenario, validated before any member is built from it (ConfigError).
+const Scenario& validated(const Scenario& scenario) {
+  scenario.validate();
+  return scenario;
 }
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene)
-    : scenario_(scenario), actuator_(actuatorParameters(scenario), scenario.sim.dt_s) {
+    : scenario_(validated(scenario)), actuator_(scenario_.robot.limits, scenario_.sim.dt_s) {
   task_.setParameters(taskParameters(scenario_));
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
@@ -179,7 +151,7 @@ bool Simulation::step(StepRecord& r) {
 void Simulation::measureThirdViewAnalytic() {
   control::ThirdViewMeasurement& m = measurement_.initial;
   m.e = geometry::thirdViewEpipoles(pose_, scenario_.robot.initial_pose, scenario_.camera.alphaX());
-  m.valid = scenario_.controller.depth_correction && std::isfinite(m.e.ei) && std::isfinite(m.e.eip);
+  m.valid = scenario_.controller.smc.depth_correction && std::isfinite(m.e.ei) && std::isfinite(m.e.eip);
 }
 
 void Simulation::recordThirdView(StepRecord& r) const {
@@ -197,9 +169,9 @@ void Simulation::recordThirdView(StepRecord& r) const {
 }
 
 RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observer) {
-  RunStatistics stats(scenario_.name, scenario_.controller.T_s, scenario_.sim.converged_x_m,
+  RunStatistics stats(scenario_.name, scenario_.controller.smc.T, scenario_.sim.converged_x_m,
                       scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
-  stats.setDepthCorrection(scenario_.controller.depth_correction);
+  stats.setDepthCorrection(scenario_.controller.smc.depth_correction);
   StepRecord r;
   while (step(r)) {
     stats.add(r);

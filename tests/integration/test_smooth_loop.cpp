@@ -116,7 +116,7 @@ class SmoothAnalytic : public ::testing::TestWithParam<std::tuple<Start, double>
 TEST_P(SmoothAnalytic, ConvergesWithoutPassingTheTargetOrChattering) {
   const auto& [start, dt] = GetParam();
   const sim::Scenario sc = analytic(start, dt);
-  ASSERT_EQ(sc.controller.switching, sim::ControllerConfig::Switching::Saturation) << "the default";
+  ASSERT_EQ(sc.controller.smc.switching, episervo::control::Switching::Saturation) << "the default";
   const Outcome o = run(sc);
   const episervo::geometry::Pose2& f = o.summary.final_pose;
   EXPECT_LE(std::fabs(f.x), 0.01) << "final x [m]";
@@ -155,14 +155,14 @@ TEST_P(SmallRobot, ConvergesWithinTheDrivesLimits) {
   EXPECT_LE(std::fabs(f.x), 0.02) << "final x [m]";
   EXPECT_LE(std::fabs(f.phi), 0.5 * kDeg) << "final phi [rad]";
   EXPECT_LE(o.max_z, 0.0) << "never past the target's plane";
-  EXPECT_LE(o.max_v, sc.robot.max_v_mps + 1e-12);
-  EXPECT_LE(o.max_w, sc.robot.max_w_radps + 1e-12);
+  EXPECT_LE(o.max_v, sc.robot.limits.max_v + 1e-12);
+  EXPECT_LE(o.max_w, sc.robot.limits.max_w + 1e-12);
   // The drive's input changes by at most a dt per period, and so does the robot's velocity
   // (its mean over a period) behind the lag (robot/actuator.h).
-  EXPECT_LE(o.max_drive_dv, sc.robot.max_a_mps2 * dt * (1.0 + 1e-9));
-  EXPECT_LE(o.max_drive_dw, sc.robot.max_alpha_radps2 * dt * (1.0 + 1e-9));
-  EXPECT_LE(o.max_dv, sc.robot.max_a_mps2 * dt * (1.0 + 1e-9));
-  EXPECT_LE(o.max_dw, sc.robot.max_alpha_radps2 * dt * (1.0 + 1e-9));
+  EXPECT_LE(o.max_drive_dv, sc.robot.limits.max_a * dt * (1.0 + 1e-9));
+  EXPECT_LE(o.max_drive_dw, sc.robot.limits.max_alpha * dt * (1.0 + 1e-9));
+  EXPECT_LE(o.max_dv, sc.robot.limits.max_a * dt * (1.0 + 1e-9));
+  EXPECT_LE(o.max_dw, sc.robot.limits.max_alpha * dt * (1.0 + 1e-9));
   EXPECT_LE(o.summary.applied_chattering.v.reversals, 20);
   EXPECT_LE(o.summary.applied_chattering.w.reversals, 20);
   std::printf("small robot %s %s: x %.2f mm, z %.3f m, phi %.4f deg, reversals v %ld w %ld\n", start.name,

@@ -12,10 +12,10 @@ namespace rob = episervo::robot;
 namespace sim = episervo::sim;
 
 namespace {
-rob::ActuatorParams smallRobot() {
-  rob::ActuatorParams p;
-  p.limits.max_v = 0.7;
-  p.limits.max_w = 1.5;
+rob::ActuatorLimits smallRobot() {
+  rob::ActuatorLimits p;
+  p.max_v = 0.7;
+  p.max_w = 1.5;
   p.max_a = 0.3;
   p.max_alpha = 2.0;
   p.tau = 0.05;
@@ -26,12 +26,12 @@ rob::ActuatorParams smallRobot() {
 // Without acceleration limit and lag the drive is the per-axis saturation, bit for bit
 // (the paper's runs are unchanged).
 TEST(Actuator, OffIsTheVelocitySaturationExactly) {
-  rob::ActuatorParams p;
+  rob::ActuatorLimits p;
   rob::Actuator drive(p, 0.01);
   for (const rob::Twist u : {rob::Twist{0.3, -0.1}, rob::Twist{5.0, -7.0}, rob::Twist{-0.123456789, 1.9999},
                              rob::Twist{std::numeric_limits<double>::quiet_NaN(), 0.2}}) {
     const rob::ActuatorStep s = drive.step(u);
-    const rob::Twist clipped = p.limits.apply(u);
+    const rob::Twist clipped = p.apply(u);
     EXPECT_EQ(s.drive.v, clipped.v);
     EXPECT_EQ(s.drive.w, clipped.w);
     EXPECT_EQ(s.applied.v, clipped.v);
@@ -42,7 +42,7 @@ TEST(Actuator, OffIsTheVelocitySaturationExactly) {
 // Order: the saturation first (a command of 5 m/s is a ramp to 0.7, not to 5), then the rate
 // limit from rest, a_max dt per period.
 TEST(Actuator, RateLimitAppliesToTheSaturatedCommandFromRest) {
-  rob::ActuatorParams p = smallRobot();
+  rob::ActuatorLimits p = smallRobot();
   p.tau = 0.0;
   const double dt = 0.01;
   rob::Actuator drive(p, dt);
@@ -62,9 +62,9 @@ TEST(Actuator, RateLimitAppliesToTheSaturatedCommandFromRest) {
 // of a step u is u (1 - e^{-n dt / tau}); the period's mean is the integral of that, checked
 // against a fine numerical integration.
 TEST(Actuator, LagIsTheExactDiscretisationOfTheFirstOrderSystem) {
-  rob::ActuatorParams p;
-  p.limits.max_v = 10.0;
-  p.limits.max_w = 10.0;
+  rob::ActuatorLimits p;
+  p.max_v = 10.0;
+  p.max_w = 10.0;
   p.tau = 0.05;
   const double dt = 1.0 / 30.0;
   rob::Actuator drive(p, dt);
@@ -115,7 +115,7 @@ TEST(Actuator, ResetAndBadParameters) {
   drive.reset();
   EXPECT_EQ(drive.velocity().v, 0.0);
   EXPECT_EQ(drive.step({0.5, 0.0}).drive.v, 0.3 * 0.01);
-  rob::ActuatorParams bad = smallRobot();
+  rob::ActuatorLimits bad = smallRobot();
   bad.tau = -0.1;
   EXPECT_THROW(rob::Actuator(bad, 0.01), std::invalid_argument);
   EXPECT_THROW(rob::Actuator(smallRobot(), 0.0), std::invalid_argument);

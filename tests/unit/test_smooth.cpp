@@ -114,9 +114,9 @@ TEST(Switching, TerminalRotationThroughALaggedRateLimitedDriveDoesNotOvershoot) 
         ctl::EpipolarSmcTask task(p);
         geo::Pose2 pose{0.002, -0.05, 4.0 * kDeg};
         task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}, alpha_true));
-        rob::ActuatorParams ap;
-        ap.limits.max_v = 0.7;
-        ap.limits.max_w = 1.5;
+        rob::ActuatorLimits ap;
+        ap.max_v = 0.7;
+        ap.max_w = 1.5;
         ap.max_alpha = 2.0;
         ap.tau = 0.05;
         rob::Actuator drive(ap, dt);

@@ -2,9 +2,10 @@
 /// \file actuator.h
 /// \brief The drive between the law and the unicycle: velocity saturation, acceleration limit, lag.
 ///
+/// The limits are robot::ActuatorLimits (robot/unicycle.h; `robot.limits` of the scenario).
 /// One control period k of length dt, in this order (README, "Actuators"):
 ///  1. **velocity saturation**, per axis: u_sat = clip(u_cmd, +-max_v), clip(w_cmd, +-max_w)
-///     (ActuatorLimits; a non-finite component becomes 0);
+///     (ActuatorLimits::apply; a non-finite component becomes 0);
 ///  2. **acceleration limit**, per axis: u_k = clip(u_sat, u_{k-1} +- a_max dt), with u_{-1} = 0
 ///     (the robot starts at rest); off when a_max = 0. u_k is the drive's input, held over the period;
 ///  3. **first-order lag** of time constant tau, per axis, dq/dt = (u_k - q)/tau, discretised exactly:
@@ -19,13 +20,6 @@
 namespace episervo {
 namespace robot {
 
-struct ActuatorParams {
-  ActuatorLimits limits;   ///< velocity saturation
-  double max_a = 0.0;      ///< |dv/dt| limit [m/s^2]; 0: none
-  double max_alpha = 0.0;  ///< |dw/dt| limit [rad/s^2]; 0: none
-  double tau = 0.0;        ///< lag time constant [s]; 0: none
-};
-
 /// What the drive made of one period's command.
 struct ActuatorStep {
   Twist drive;    ///< the drive's input after saturation and acceleration limit, held over the period
@@ -34,18 +28,18 @@ struct ActuatorStep {
 
 class Actuator {
 public:
-  /// \param dt control period [s], > 0.
-  Actuator(const ActuatorParams& params, double dt);
+  /// \param dt control period [s], > 0. Throws ConfigError (a std::invalid_argument) for bad limits.
+  Actuator(const ActuatorLimits& limits, double dt);
   /// One period: the law's command in, what the drive did out. Allocation-free.
   ActuatorStep step(const Twist& commanded);
   /// The robot's velocity at the end of the last period (at rest before the first).
   const Twist& velocity() const { return q_; }
   /// Back to rest.
   void reset();
-  const ActuatorParams& params() const { return params_; }
+  const ActuatorLimits& limits() const { return limits_; }
 
 private:
-  ActuatorParams params_;
+  ActuatorLimits limits_;
   double dt_;
   double decay_ = 0.0;  ///< e^{-dt/tau}
   double mean_ = 0.0;   ///< (tau/dt)(1 - e^{-dt/tau})

@@ -40,7 +40,8 @@ namespace sim {
 
 class EpipoleSensor;
 
-/// The task parameters a scenario implies (controller.* with alpha_x,e = controller.focal_mm / camera.pixel_mm).
+/// The task's parameters in a scenario: controller.smc, with the two values it derives rather
+/// than holds, alpha_x = Scenario::believedAlphaX() and control_period = sim.dt_s (here only).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
 
 /// Longest interval between two measurements [s]: sim.dt_s with analytic epipoles; with camera
