@@ -21,8 +21,22 @@ std::vector<ReproduceCase> reproduceCases() {
     c.push_back({c[i].name + "_depth", c[i].file, "depth", c[i].estimated_override, c[i].estimated, 1, c[i].name});
   c.push_back({"depth_correction_off", "depth_correction", "depth", false, false, 0, ""});
   c.push_back({"depth_correction", "depth_correction", "depth", false, false, -1, "depth_correction_off"});
+  // Switching (issue 13): the paper's cases say controller.switching: sign; each again with the
+  // default, side by side in the report (plots for the inputs figures; Table I's without plots).
+  // Estimated ones first (slow).
+  std::vector<ReproduceCase> slow, fast;
+  for (std::size_t i = 0; i < n; ++i) {
+    ReproduceCase s{c[i].name + "_smooth", c[i].file, "smooth", c[i].estimated_override, c[i].estimated, -1, ""};
+    s.sign_case = c[i].name;
+    s.plots = c[i].group != "fig5";
+    (s.estimated ? slow : fast).push_back(s);
+  }
+  c.insert(c.begin(), slow.begin(), slow.end());
+  c.insert(c.end(), fast.begin(), fast.end());
   return c;
 }
+
+const char* defaultSwitching() { return control::toString(control::EpipolarSmcParams{}.switching); }
 
 const std::vector<ReproduceFigure>& reproduceFigures() {
   static const std::vector<ReproduceFigure> figures = {
@@ -47,11 +61,12 @@ std::vector<std::string> caseOverrides(const ReproduceCase& c, bool quick, const
   }
   if (c.file == "fig6_noise") ov.push_back("sim.seed=1");
   if (c.depth >= 0) ov.push_back(c.depth ? "controller.depth_correction=true" : "controller.depth_correction=false");
+  if (!c.sign_case.empty()) ov.push_back(std::string("controller.switching=") + defaultSwitching());
   if (quick) {
     ov.push_back("sim.dt_s=0.02");
     if (c.estimated) ov.push_back("camera.rate_hz=10");
   }
-  if (c.group != "depth") ov.push_back("output.plots=true");
+  if (c.group != "depth" && c.plots) ov.push_back("output.plots=true");
   return ov;
 }
 

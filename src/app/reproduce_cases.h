@@ -15,11 +15,15 @@ namespace app {
 struct ReproduceCase {
   std::string name;                 ///< run directory DIR/runs/<name>
   std::string file;                 ///< stem in config/scenarios/
-  std::string group;                ///< comparison figure: fig2, fig2_estimated, fig4, fig5, fig6; or depth (no plots)
+  std::string group;                ///< comparison figure: fig2, fig2_estimated, fig4, fig5, fig6; or depth, smooth
   bool estimated_override = false;  ///< analytic scenario switched to estimated epipoles
   bool estimated = false;           ///< estimated epipoles (by the file or the override)
   int depth = -1;                   ///< controller.depth_correction: -1 as in the file, 0 off, 1 on
   std::string without;              ///< depth comparison: the case run without step 2 ("" if none)
+  /// Switching comparison (group "smooth"): the paper's case this one reruns with the default
+  /// controller.switching (defaultSwitching()) instead of the file's sign ("" if none).
+  std::string sign_case;
+  bool plots = true;  ///< write the run's plots (output.plots)
 };
 
 struct ReproduceCaseResult {
@@ -41,7 +45,7 @@ std::vector<ReproduceCase> reproduceCases();
 /// The comparison figures (Figs. 2, 4, 5, 6 and Fig. 2 on estimated epipoles).
 const std::vector<ReproduceFigure>& reproduceFigures();
 /// The `--set` overrides of a case: estimated epipoles on \p scene, fig6's seed, step 2 on or
-/// off, and with \p quick the coarser steps.
+/// off, the default switching for the smooth comparison, and with \p quick the coarser steps.
 std::vector<std::string> caseOverrides(const ReproduceCase& c, bool quick, const std::string& scene);
 
 /// Everything the report is written from.
@@ -58,6 +62,10 @@ struct Reproduction {
   /// The result of the case \p name if it ran, else nullptr.
   const ReproduceCaseResult* ran(const std::string& name) const;
 };
+
+/// The value of controller.switching the comparison runs with: the default of
+/// control::EpipolarSmcParams::switching (saturation).
+const char* defaultSwitching();
 
 /// report.md. \p shown receives the number of the paper's claims these runs show (of 4).
 std::string reproduceReport(const Reproduction& r, int& shown);

@@ -70,7 +70,7 @@ void runCases(const ReproducePaths& p, Reproduction& r, std::ostream& out, std::
     res.status = runScenario(ro, o, e, &res.summary, &res.scenario);
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.ran = res.status == kExitOk;
-    if (res.ran && c.group != "depth" && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
+    if (res.ran && c.group != "depth" && c.plots && !fs::exists(fs::path(ro.out_dir) / "plots" / "path.png")) {
       e << "episervo: reproduce: " << c.name << ": the run's plots were not written\n";
       res.status = kExitFailure;
     }

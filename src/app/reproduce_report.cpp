@@ -159,7 +159,7 @@ void everyCase(const Reproduction& r, std::ostringstream& md) {
   for (std::size_t i = 0; i < r.cases.size(); ++i) {
     const ReproduceCase& c = r.cases[i];
     const ReproduceCaseResult& res = r.results[i];
-    if (c.group == "depth") continue;  // in the depth section
+    if (c.group == "depth" || c.group == "smooth") continue;  // in their own sections
     const std::string epipoles = c.estimated ? "estimated" : "analytic";
     if (!res.ran) {
       md << "| `" << c.name << "` | " << epipoles << " | — | failed (exit " << res.status << ") | | | | | | | | | |\n";
@@ -176,6 +176,54 @@ void everyCase(const Reproduction& r, std::ostringstream& md) {
        << "/plots/inputs.png), [summary](" << rd << "/summary.json) |\n";
   }
   md << "\n";
+}
+
+/// The paper's law (sign, as its scenario files say) and the default switching, side by side.
+void switchingComparison(const Reproduction& r, std::ostringstream& md) {
+  md << "## Switching: the paper's sign and the default (" << defaultSwitching() << ") side by side\n\n"
+     << "The paper's scenarios say `controller.switching: sign` (its law (12), (15), exactly); each case again "
+        "with the default, `"
+     << defaultSwitching()
+     << "`, the chattering-free version whose boundary layers are sized on the measurement period "
+        "(runs `runs/<case>_smooth/`; README, *Smooth switching*). Reversals: sign changes of the command the "
+        "robot received, ignoring |u| ≤ 10⁻³; total variation: Σ |u_k − u_(k−1)| (README, summary.json keys).\n\n";
+  md << "| case | switching | final x [m] | final z [m] | final φ [deg] | MSE ξ_c [px²] | MSE ξ_t [px²] | "
+        "reversals v / ω | total variation v [m/s] / ω [rad/s] | converged |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ReproduceCase& c : r.cases) {
+    if (c.sign_case.empty()) continue;
+    for (const std::string& name : {c.sign_case, c.name}) {
+      const ReproduceCaseResult* res = r.ran(name);
+      const std::string switching = name == c.name ? defaultSwitching() : "sign";
+      md << "| `" << c.sign_case << "` | " << switching << " | ";
+      if (!res) {
+        md << "run failed | | | | | | | |\n";
+        continue;
+      }
+      const sim::RunSummary& s = res->summary;
+      md << signedFixed(s.final_pose.x, 4) << " | " << signedFixed(s.final_pose.z, 4) << " | "
+         << signedFixed(s.final_pose.phi * kRadToDeg, 3) << " | " << fixed(s.mse_xi_c_px2, 3) << " | "
+         << fixed(s.mse_xi_t_px2, 3) << " | " << s.applied_chattering.v.reversals << " / "
+         << s.applied_chattering.w.reversals << " | " << fixed(s.applied_chattering.v.total_variation, 1) << " / "
+         << fixed(s.applied_chattering.w.total_variation, 1) << " | " << yesNo(s.converged) << " |\n";
+    }
+  }
+  md << "\nThe smooth modes latch the terminal phase once the distance scheduled along the references falls below "
+        "`controller.arrival_distance_m`, often before T; the MSE (over t ≤ T) then counts the terminal rotation's "
+        "e_cx = e_tx against the references.\n\n### Inputs (v, ω): sign (left) and "
+     << defaultSwitching() << " (right)\n\n";
+  for (const ReproduceCase& c : r.cases) {
+    if (c.sign_case.empty() || !c.plots) continue;
+    md << "`" << c.sign_case << "`\n\n";
+    for (const std::string& name : {c.sign_case, c.name}) {
+      if (r.ran(name)) {
+        md << "![" << name << " inputs](runs/" << name << "/plots/inputs.png) ";
+      } else {
+        md << "(" << name << " did not run) ";
+      }
+    }
+    md << "\n\n";
+  }
 }
 
 void depthCorrection(const Reproduction& r, std::ostringstream& md) {
@@ -251,6 +299,7 @@ std::string reproduceReport(const Reproduction& r, int& shown) {
   md << "\n" << shown << " of 4 claims shown by these runs.\n\n";
   tableOne(r, md);
   everyCase(r, md);
+  switchingComparison(r, md);
   depthCorrection(r, md);
   figures(r, md);
   md << "Total wall time: " << fixed(r.total_s, 1) << " s with " << r.jobs << " parallel run(s).\n";

@@ -101,6 +101,31 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
     EXPECT_LE(z_with, 0.1 * std::fabs(without.at("final").at("z_m").get<double>()));
     EXPECT_NE(report.find("| `depth_correction` |"), std::string::npos);
   }
+  // The switching comparison (issue 13): every paper case again with the default (saturation), side by
+  // side with the paper's sign; the inputs figures of both (Table I's cases without plots). The analytic
+  // cases converge with at most 20 reversals of v and of w, where the paper's law reverses hundreds of
+  // times even at dt = 20 ms.
+  EXPECT_NE(report.find("## Switching: the paper's sign and the default (saturation) side by side"), std::string::npos);
+  for (const auto& group : {analytic, estimated})
+    for (const auto& c : group) {
+      const fs::path run = out / "runs" / (c + "_smooth");
+      ASSERT_TRUE(fs::exists(run / "summary.json")) << c;
+      EXPECT_NE(readFile(run / "config.resolved.yaml").find("switching: saturation"), std::string::npos) << c;
+      EXPECT_NE(readFile(out / "runs" / c / "config.resolved.yaml").find("switching: sign"), std::string::npos) << c;
+      if (c.rfind("table1_", 0) != 0) {
+        EXPECT_TRUE(isPng(run / "plots" / "inputs.png")) << c;
+        EXPECT_NE(report.find("runs/" + c + "_smooth/plots/inputs.png"), std::string::npos) << c;
+        EXPECT_NE(report.find("runs/" + c + "/plots/inputs.png"), std::string::npos) << c;
+      }
+    }
+  for (const auto& c : analytic) {
+    const auto smooth = nlohmann::json::parse(readFile(out / "runs" / (c + "_smooth") / "summary.json"));
+    const auto sign = nlohmann::json::parse(readFile(out / "runs" / c / "summary.json"));
+    EXPECT_TRUE(smooth.at("converged").get<bool>()) << c;
+    EXPECT_LE(smooth.at("reversals_v").get<long>(), 20) << c;
+    EXPECT_LE(smooth.at("reversals_w").get<long>(), 20) << c;
+    EXPECT_GT(sign.at("reversals_w").get<long>(), 100) << c;
+  }
   // Quick mode: the runs used dt = 20 ms.
   const auto j = nlohmann::json::parse(readFile(out / "runs" / "fig2_a" / "summary.json"));
   EXPECT_EQ(j.at("steps").get<long>(), 6001);
