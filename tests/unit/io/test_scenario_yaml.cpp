@@ -264,7 +264,7 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.robot.initial_pose.phi, 9.0 * episervo::common::kDegToRad);
   EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{800, 600}));
   EXPECT_EQ(s.epipoles.source, sim::EpipolesConfig::Source::Estimated);
-  EXPECT_EQ(s.epipoles.estimator.method, vision::EstimatorMethod::UsacMagsac);
+  EXPECT_EQ(s.epipoles.estimator.method, "usac_magsac");
   EXPECT_EQ(s.epipoles.estimator.min_points, 12);
   EXPECT_EQ(s.sim.converged_x_m, 0.02);
   EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
@@ -423,7 +423,7 @@ TEST(Overrides, ApplyAfterTheFile) {
   EXPECT_EQ(s.robot.initial_pose.z, -18.0);
   EXPECT_EQ(s.robot.initial_pose.phi, 9.5 * episervo::common::kDegToRad);
   EXPECT_EQ(s.camera.noise.sigma_px, 1.5);
-  EXPECT_EQ(s.epipoles.estimator.method, vision::EstimatorMethod::Essential);
+  EXPECT_EQ(s.epipoles.estimator.method, "essential");
   EXPECT_EQ(s.sim.seed, 42u);
   EXPECT_TRUE(s.output.video);
   EXPECT_EQ(s.camera.image_size_px, (std::array<int, 2>{320, 240}));
