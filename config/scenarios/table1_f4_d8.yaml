@@ -12,6 +12,7 @@ epipoles:
   source: analytic
 controller:
   switching: sign   # the paper's law (12), (15): reproduction; the default is `saturation` (README, The method)
+  fov_aware: false   # the paper's references (18), no field-of-view constraint
   focal_mm: 6.0   # what the controller believes
   d_m: 12.0
   T_s: 100.0

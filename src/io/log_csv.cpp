@@ -19,7 +19,8 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal", "v_drive_mps", "w_drive_radps"};
+      "initial_valid", "initial_inliers", "initial_refusal", "v_drive_mps", "w_drive_radps",
+      "visible"};
   return columns;
 }
 
@@ -111,6 +112,7 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, tv.refusal ? tv.refusal : "");
   p = put(p, end, r.drive.v);
   p = put(p, end, r.drive.w);
+  p = put(p, end, static_cast<long>(r.visible));
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }

@@ -8,6 +8,7 @@
 #include "episervo/geometry/third_view.h"
 #include "episervo/sim/controllers.h"
 #include "episervo/sim/epipole_sensor.h"
+#include "episervo/sim/visibility.h"
 
 namespace episervo {
 namespace sim {
@@ -29,6 +30,7 @@ control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   p.measurement_period = measurementPeriod(sc);
   p.actuator_lag = sc.robot.limits.tau;
   p.max_w_rate = sc.robot.limits.max_alpha;
+  p.fov_half_width = 0.5 * sc.camera.image_size_px[0];
   return p;
 }
 
@@ -48,6 +50,11 @@ Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene)
   faults_ = std::make_unique<FaultInjector>(scenario_.faults, scenario_.sim.seed, 1.0 / scenario_.camera.rate_hz);
   if (scene) scene_ = *scene;
   source_ = makeMeasurementSource(scenario_, scene ? &scene_ : nullptr);
+  if (scene) {
+    const CameraConfig& c = scenario_.camera;
+    visibility_ = std::make_unique<LandmarkVisibility>(
+        *scene, vision::CameraModel(c.alphaX(), c.alphaY(), c.image_size_px[0], c.image_size_px[1]));
+  }
   measure(0);
   if (!measurement_.valid)
     throw ConfigError("scene", std::string("the epipoles cannot be estimated at the initial pose (") +
@@ -122,6 +129,7 @@ bool Simulation::step(StepRecord& r) {
   if (k_ == 0) r.estimate.frame = framed();
   r.faults = frame_faults_;
   recordThirdView(state, r);
+  r.visible = visibility_ ? visibility_->count(pose_) : -1;
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
@@ -146,6 +154,7 @@ RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observe
   RunStatistics stats(scenario_.name, scenario_.controller.smc.T, scenario_.sim.converged_x_m,
                       scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
   stats.setDepthCorrection(scenario_.controller.smc.depth_correction);
+  stats.setVisibility(scenario_.epipoles.estimator.min_points, scenario_.sim.dt_s);
   StepRecord r;
   while (step(r)) {
     stats.add(r);

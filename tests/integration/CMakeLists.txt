@@ -52,3 +52,7 @@ episervo_add_gtest(episervo_smooth_loop_tests
   SOURCES test_smooth_loop.cpp
   LIBS episervo_io episervo_core nlohmann_json::nlohmann_json)
 add_dependencies(episervo_smooth_loop_tests episervo)
+# Keeping the scene in view (issue 14): visibility reporting, the FOV-aware servo on the room scene.
+episervo_add_gtest(episervo_fov_loop_tests
+  SOURCES test_fov_loop.cpp
+  LIBS episervo_app episervo_io episervo_core)

@@ -119,6 +119,8 @@ public:
   /// the references (laws.h scheduledDepth) at the progress g = max(g(t), e_tx / e^d_tx(0)) (the
   /// slower of the time t [s] and the measured e_tx [px], if finite); d_e itself with Switching::Sign.
   double scheduledDistance(double t, double etx = std::numeric_limits<double>::quiet_NaN()) const;
+  /// True if the FOV guard changed the last command (fov_aware only).
+  bool fovGuardActive() const { return fov_guard_; }
 
   /// The step in force at the last computeControlLaw() (Step::Epipoles before any).
   Step getStep() const { return step_; }
@@ -156,6 +158,13 @@ private:
   /// Terminal rotation on the error e (e_cx - e_tx, or alpha tan(phi) rotation-only) [px].
   robot::Twist terminalStep(double e);
   SuperTwisting sta_c_, sta_t_, sta_term_;
+  bool fov_guard_ = false;
+  /// The FOV guard: with |e_cx| >= ecx_max, removes the parts of u that move e_cx outwards by (8);
+  /// the same for the target's axis point (angle a - beta/2).
+  void guardFieldOfView(const geometry::Epipoles& e, robot::Twist& u);
+  /// One image point at angle \p angle from the optical axis, bound \p max_angle [rad]; its rate is
+  /// w - k sin(phi - psi) v / d with k > 0 (k = 1 for the target centre, 1/2 for the axis point).
+  void guardAngle(double angle, double max_angle, robot::Twist& u);
   // Step 2 (depth correction).
   /// Step 2's command from this step's phi_hat_ and sz_ (set by computeControlLaw); \p third_view:
   /// the third view was valid and finite (else hold).

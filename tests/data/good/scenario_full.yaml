@@ -49,6 +49,13 @@ controller:
   layer_margin: 1.5
   sta_L_pxps2: 2
   arrival_distance_m: 0.02
+  fov_aware: false
+  fov_margin_px: 60
+  fov_ratio: 0.8
+  fov_reference_fraction: 0.85
+  fov_axis_margin_px: 10
+  fov_reverse_bearing_deg: 42
+  fov_switch_bearing_deg: 35
 sim:
   dt_s: 0.02
   duration_s: 90
@@ -59,6 +66,7 @@ sim:
 output:
   images: every_n
   images_every_n: 5
+  image_format: jpg
   video: false
   plots: true
 faults:

@@ -83,6 +83,13 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.smc.layer_margin, b.controller.smc.layer_margin);
   EXPECT_EQ(a.controller.smc.sta_L, b.controller.smc.sta_L);
   EXPECT_EQ(a.controller.smc.arrival_distance, b.controller.smc.arrival_distance);
+  EXPECT_EQ(a.controller.smc.fov_aware, b.controller.smc.fov_aware);
+  EXPECT_EQ(a.controller.smc.fov_margin, b.controller.smc.fov_margin);
+  EXPECT_EQ(a.controller.smc.fov_ratio, b.controller.smc.fov_ratio);
+  EXPECT_EQ(a.controller.smc.fov_reference_fraction, b.controller.smc.fov_reference_fraction);
+  EXPECT_EQ(a.controller.smc.fov_axis_margin, b.controller.smc.fov_axis_margin);
+  EXPECT_EQ(a.controller.smc.fov_reverse_bearing, b.controller.smc.fov_reverse_bearing);
+  EXPECT_EQ(a.controller.smc.fov_switch_bearing, b.controller.smc.fov_switch_bearing);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_ratio, b.epipoles.estimator.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_px, b.epipoles.estimator.min_parallax_px);
@@ -97,6 +104,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.sim.seed, b.sim.seed);
   EXPECT_EQ(a.output.images, b.output.images);
   EXPECT_EQ(a.output.images_every_n, b.output.images_every_n);
+  EXPECT_EQ(a.output.image_format, b.output.image_format);
   EXPECT_EQ(a.output.video, b.output.video);
   EXPECT_EQ(a.output.plots, b.output.plots);
   EXPECT_EQ(a.faults.drop_probability, b.faults.drop_probability);
@@ -270,6 +278,7 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
   EXPECT_EQ(s.output.images, sim::OutputConfig::Images::EveryN);
   EXPECT_EQ(s.output.images_every_n, 5);
+  EXPECT_EQ(s.output.image_format, sim::OutputConfig::ImageFormat::Jpg);
   EXPECT_FALSE(s.output.video);
   EXPECT_TRUE(s.output.plots);
   EXPECT_EQ(s.faults.drop_probability, 0.05);
@@ -357,8 +366,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 6 + camera 6 + epipoles 11 + controller 21 + sim 6 + output 4 + faults 11
-  EXPECT_EQ(docs.size(), 67u);
+  // name, scene + robot 6 + camera 6 + epipoles 11 + controller 28 + sim 6 + output 5 + faults 11
+  EXPECT_EQ(docs.size(), 75u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -549,6 +558,26 @@ TEST(Validate, NamesTheKey) {
   s = {};
   s.controller.smc.singular_amplitude = std::nan("");
   EXPECT_EQ(keyOf(s), "controller.singular_ecx_px");
+  s = {};
+  s.controller.smc.fov_margin = 320;  // half of the default 640 px image: no bound left
+  EXPECT_EQ(keyOf(s), "controller.fov_margin_px");
+  s = {};
+  s.camera.image_size_px = {200, 150};
+  s.controller.smc.fov_axis_margin = 100;
+  s.controller.smc.fov_margin = 10;
+  EXPECT_EQ(keyOf(s), "controller.fov_axis_margin_px");
+  s = {};
+  s.controller.smc.fov_ratio = 0;
+  EXPECT_EQ(keyOf(s), "controller.fov_ratio");
+  s = {};
+  s.controller.smc.fov_reference_fraction = 1.5;
+  EXPECT_EQ(keyOf(s), "controller.fov_reference_fraction");
+  s = {};
+  s.controller.smc.fov_reverse_bearing = M_PI / 2;
+  EXPECT_EQ(keyOf(s), "controller.fov_reverse_bearing_deg");
+  s = {};
+  s.controller.smc.fov_switch_bearing = s.controller.smc.fov_reverse_bearing;  // not below it
+  EXPECT_EQ(keyOf(s), "controller.fov_switch_bearing_deg");
   s = {};
   s.sim.converged_x_m = 0;
   EXPECT_EQ(keyOf(s), "sim.converged_x_m");
