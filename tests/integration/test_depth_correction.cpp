@@ -108,7 +108,9 @@ TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
 INSTANTIATE_TEST_SUITE_P(Fig2AndOthers, DepthAnalytic,
                          ::testing::Values(Pose{-3, -8, -30, false}, Pose{-4, -14, 0, false}, Pose{7, -18, 9, false},
                                            Pose{-7, -20, -12, false}, Pose{5, -10, 20, false},
-                                           Pose{-2, -25, -5, true}, Pose{8, -15, -25, true},
+                                           // (8, -15, -25): with saturation and the FOV-aware references
+                                           // (both defaults) step 1 alone ends at z = -0.0003 m.
+                                           Pose{-2, -25, -5, true}, Pose{8, -15, -25, false},
                                            Pose{3, -6, 10, false}),
                          poseName);
 
@@ -117,6 +119,9 @@ TEST(DepthAnalyticShortT, CorrectsTheDepthStepOneLeaves) {
   sim::Scenario with = analytic(8, -15, -25, true), without = analytic(8, -15, -25, false);
   with.controller.smc.T = without.controller.smc.T = 30.0;
   with.sim.duration_s = without.sim.duration_s = 60.0;
+  // The paper's references (18): the FOV-aware ones of a scenario's default turn earlier and leave
+  // only 0.2 m at T = 30 s from this start, not the depth error this test needs step 1 to leave.
+  with.controller.smc.fov_aware = without.controller.smc.fov_aware = false;
   const Outcome a = runScenario(with), b = runScenario(without);
   // Precondition: step 1 leaves a real depth error (saturation 2.08 m, sign 3.25 m).
   EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.5);
