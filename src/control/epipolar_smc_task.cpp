@@ -123,10 +123,12 @@ double EpipolarSmcTask::rotationPeriod() const {
 
 double EpipolarSmcTask::scheduledDistance(double t, double etx) const {
   const EpipolarSmcParams& p = params_;
-  // The schedule is derived for the paper's references (18), e^d_cx / e^d_tx constant; the FOV-aware
-  // references do not keep that ratio: d_e itself.
-  if (p.switching == Switching::Sign || traj_.isFovAware()) return p.d;
-  const double etx0 = traj_.amplitudeTarget(), ecx0 = traj_.amplitudeCurrent();
+  if (p.switching == Switching::Sign) return p.d;
+  // The schedule is derived for the paper's references (18), e^d_cx / e^d_tx constant. The FOV-aware
+  // approach curve tends to |e^d_cx| = fov_ratio |e^d_tx| as e^d_tx -> 0 (tanh below its cap), where the
+  // schedule matters: the paper's schedule with that ratio (not the measured e_cx(0), which may be ~0).
+  const double etx0 = traj_.amplitudeTarget();
+  const double ecx0 = traj_.isFovAware() ? p.fov_ratio * etx0 : traj_.amplitudeCurrent();
   if (etx0 == 0.0) return p.d;  // no lateral offset at the start: nothing to schedule on
   // Progress along the references: the slower of the time's and the measured lateral epipole's
   // (a robot that lags, e.g. after holding, is not taken closer than its e_tx says).
