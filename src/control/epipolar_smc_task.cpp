@@ -124,11 +124,13 @@ double EpipolarSmcTask::rotationPeriod() const {
 double EpipolarSmcTask::scheduledDistance(double t, double etx) const {
   const EpipolarSmcParams& p = params_;
   if (p.switching == Switching::Sign) return p.d;
-  // The schedule is derived for the paper's references (18), e^d_cx / e^d_tx constant. The FOV-aware
-  // approach curve tends to |e^d_cx| = fov_ratio |e^d_tx| as e^d_tx -> 0 (tanh below its cap), where the
-  // schedule matters: the paper's schedule with that ratio (not the measured e_cx(0), which may be ~0).
+  // The schedule is derived for the paper's references (18), e^d_cx / e^d_tx constant. Below its caps
+  // (tanh ~ linear, the axis bound not binding: near the goal, where the schedule matters) the FOV-aware
+  // approach curve is max(fov_ratio |e^d_tx(0)|, A) g, the paper's reference with that amplitude
+  // (references.h), not the measured e_cx(0) the FOV-aware references start from.
   const double etx0 = traj_.amplitudeTarget();
-  const double ecx0 = traj_.isFovAware() ? p.fov_ratio * etx0 : traj_.amplitudeCurrent();
+  const double ecx0 = traj_.isFovAware() ? std::max(p.fov_ratio * std::fabs(etx0), p.singular_amplitude)
+                                         : traj_.amplitudeCurrent();
   if (etx0 == 0.0) return p.d;  // no lateral offset at the start: nothing to schedule on
   // Progress along the references: the slower of the time's and the measured lateral epipole's
   // (a robot that lags, e.g. after holding, is not taken closer than its e_tx says).
