@@ -85,6 +85,7 @@ std::string lawLabel(control::Law law) {
     case control::Law::Hold: return "hold (no measurement)";
     case control::Law::Stop: return "stop (degenerate)";
     case control::Law::Depth: return "depth (step 2)";
+    case control::Law::Pbvs: return "pbvs (polar law)";
   }
   return control::toString(law);
 }
@@ -206,7 +207,27 @@ struct RunImageWriter::Impl {
   void drawViewLegend();  ///< the glyphs of the view, bottom left
   void drawMapLegend();   ///< the map's legend, in its least busy corner (kept while it stays free)
   void writeFrame(const sim::StepRecord& r, const vision::Correspondences* used);
+  /// After the first frame: the disk use of all of them, from its size (one line on `warnings`).
+  void printDiskEstimate(const fs::path& cam, const fs::path& composite_file);
 };
+
+void RunImageWriter::Impl::printDiskEstimate(const fs::path& cam, const fs::path& composite_file) {
+  std::error_code ec;
+  const double per_frame =
+      static_cast<double>(fs::file_size(cam, ec)) + static_cast<double>(fs::file_size(composite_file, ec));
+  if (ec) return;
+  // Frames to come: one per 1/frameRateHz() of simulated time, t = 0 included.
+  const double count = std::floor(scenario.sim.duration_s * schedule.frameRateHz() + 1e-9) + 1.0;
+  const double mb = per_frame * count / 1e6;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "episervo: images: about %.0f frames of %.0f kB (measured on the first), about %.0f MB in images/%s\n",
+                count, per_frame / 1e3, mb,
+                scenario.output.image_format == sim::OutputConfig::ImageFormat::Png && mb > 100.0
+                    ? " (output.image_format: jpg is about 30 % smaller)"
+                    : "");
+  warnings << text;
+}
 
 void RunImageWriter::Impl::drawTexts(const sim::StepRecord& r, bool estimated) {
   const AnnotationStyleView st{composer.style()};
@@ -331,9 +352,12 @@ void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Co
 
   char name[32];
   std::snprintf(name, sizeof name, "cam_%05ld.%s", frames, ext);
-  writeImage(view, (fs::path(images_dir) / name).string());
+  const fs::path cam = fs::path(images_dir) / name;
+  writeImage(view, cam.string());
   std::snprintf(name, sizeof name, "view_%05ld.%s", frames, ext);
-  writeImage(frame, (fs::path(images_dir) / name).string());
+  const fs::path composite_file = fs::path(images_dir) / name;
+  writeImage(frame, composite_file.string());
+  if (frames == 0) printDiskEstimate(cam, composite_file);
 
   if (scenario.output.video) {
     if (!video)

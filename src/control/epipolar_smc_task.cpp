@@ -55,7 +55,7 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
 
 double EpipolarSmcTask::depthBoundaryLayer() const {
   const double bz = depthGainAtGoal(ecx0_, etx0_, params_.alpha_x, params_.d);
-  return bz * std::max(params_.depth_boundary_layer, 2.0 * params_.Mz * params_.control_period);
+  return bz * std::max(params_.depth_boundary_layer, 2.0 * params_.Mz * params_.updatePeriod());
 }
 
 double EpipolarSmcTask::depthHeadingBoundaryLayer() const {
@@ -107,7 +107,7 @@ void EpipolarSmcTask::guardFieldOfView(const geometry::Epipoles& e, robot::Twist
 
 double EpipolarSmcTask::terminalBoundaryLayer() const {
   const EpipolarSmcParams& p = params_;
-  if (p.switching == Switching::Sign) return std::max(p.boundary_layer, p.alpha_x * p.N * p.control_period);
+  if (p.switching == Switching::Sign) return std::max(p.boundary_layer, p.alpha_x * p.N * p.updatePeriod());
   return std::max(p.boundary_layer, rotationLayer(p.alpha_x, p.N, rotationPeriod(), p.layer_margin, 1.0));
 }
 
@@ -272,7 +272,9 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     // Terminal phase: v = 0; rotate in place until e_cx = e_tx, which holds iff phi = 0
     // (e_cx = alpha tan(phi - psi), e_tx = -alpha tan(psi)), whatever alpha and d are.
     law_ = Law::Terminal;
-    u = terminalStep(m.e.ecx - m.e.etx);
+    const double err = m.heading_measured && std::isfinite(m.phi) ? p.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4))
+                                                                  : m.e.ecx - m.e.etx;
+    u = terminalStep(err);
   } else if (angles_.singular_distance < p.Th) {
     law_ = Law::Bounded;
     u = boundedStep(in, d_hat);

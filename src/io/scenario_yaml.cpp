@@ -45,6 +45,11 @@ std::vector<std::pair<std::string, control::Switching>> enumNames(control::Switc
   return names;
 }
 
+std::vector<std::pair<std::string, sim::EpipolesConfig::Handover>> enumNames(sim::EpipolesConfig::Handover) {
+  using H = sim::EpipolesConfig::Handover;
+  return {{"off", H::Off}, {"resection", H::Resection}};
+}
+
 std::vector<std::pair<std::string, sim::OutputConfig::Images>> enumNames(sim::OutputConfig::Images) {
   using I = sim::OutputConfig::Images;
   return {{"off", I::Off}, {"every_n", I::EveryN}, {"camera_rate", I::CameraRate}};
@@ -142,12 +147,19 @@ struct Codec<E, std::enable_if_t<std::is_enum_v<E>>> {
   }
 };
 
+/// `a|b|c` of \p names, for descriptions.
+std::string choices(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : "|") + name;
+  return text;
+}
+
 /// `a|b|c` of the names of enum E, for descriptions.
 template <class E>
 std::string choices() {
-  std::string text;
-  for (const auto& entry : enumNames(E{})) text += (text.empty() ? "" : "|") + entry.first;
-  return text;
+  std::vector<std::string> names;
+  for (const auto& entry : enumNames(E{})) names.push_back(entry.first);
+  return choices(names);
 }
 
 // ---------------------------------------------------------------------------
@@ -215,6 +227,7 @@ KeyDef estimatorKey(std::string name, Access access, std::string unit, std::stri
 }
 using Images = sim::OutputConfig::Images;
 using Switching = control::Switching;
+using Handover = sim::EpipolesConfig::Handover;
 using ImageFormat = sim::OutputConfig::ImageFormat;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
@@ -240,7 +253,7 @@ std::vector<KeyDef> keyTable() {
 
     key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
     estimatorKey("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, "-", "estimator of estimated epipoles: "),
-    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators, > 0"),
+    key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators (planar_ransac: Sampson distance), ~3 sigma, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.estimator.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
     key("epipoles.min_points", [](auto& s) -> auto& { return s.epipoles.estimator.min_points; }, "1", "fewer visible correspondences: the estimate is refused, >= 8"),
     key("epipoles.degenerate_frames_to_stop", [](auto& s) -> auto& { return s.epipoles.degenerate_frames_to_stop; }, "1", "this many consecutive degenerate frames (no parallax: goal reached) end the servo, law `stop`, >= 1"),
@@ -248,9 +261,13 @@ std::vector<KeyDef> keyTable() {
     key("epipoles.min_parallax_px", [](auto& s) -> auto& { return s.epipoles.estimator.min_parallax_px; }, "px", "an estimate is degenerate (refused) when a homography fits within this RMS, >= 0"),
     key("epipoles.rotation_tolerance", [](auto& s) -> auto& { return s.epipoles.rotation_tolerance; }, "1", "a degenerate frame whose homography is within this of a rotation measures the heading (terminal rotation), > 0"),
     key("epipoles.max_sampson_rms_px", [](auto& s) -> auto& { return s.epipoles.estimator.max_sampson_rms_px; }, "px", "refuse an estimate whose inliers' RMS Sampson distance to F exceeds this (high_residual: outliers taken as inliers); noise sigma gives ~1.3 sigma; > 0"),
-    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.refit_threshold_px; }, "px", "robust estimators: re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.refit_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.refit_threshold_px; }, "px", "robust F estimators (not planar_ransac): re-classify all points by Sampson distance (4x, 2x, 1x this), drop those behind a camera, re-fit F; ~3 sigma; 0 = off, >= 0"),
+    key("epipoles.handover", [](auto& s) -> auto& { return s.epipoles.handover; }, "-", "near-goal hand-over of the measurement: " + choices<Handover>() + " (resection: epipoles from the current camera resected against the scene triangulated from the pair (initial, target); README, Near the goal)"),
+    key("epipoles.handover_distance", [](auto& s) -> auto& { return s.epipoles.handover_distance; }, "1", "hand over when the resected distance to the target is below this many initial distances (or the epipolar estimate has no parallax); back above twice it; in (0, 1]"),
+    key("epipoles.resection_threshold_px", [](auto& s) -> auto& { return s.epipoles.resection_threshold_px; }, "px", "resection inlier threshold on the reprojection error (3/4 of it: the reconstruction's Sampson distance); ~2-3 x 2 sigma at the goal; > 0"),
+    key("epipoles.resection_max_rms_px", [](auto& s) -> auto& { return s.epipoles.resection_max_rms_px; }, "px", "refuse a resection whose inliers' RMS reprojection error exceeds this (sigma gives ~2 sigma at the goal), > 0"),
 
-    key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper"),
+    key("controller.type", [](auto& s) -> auto& { return s.controller.type; }, "-", "the controller, by its name in the registry (sim/controllers.cpp): epipolar_smc, the commuted sliding-mode servo of the paper; pbvs, the position-based baseline (polar law on the relative pose)"),
     key("controller.focal_mm", [](auto& s) -> auto& { return s.controller.focal_mm; }, "mm", "focal length the controller believes; alpha_x,e = focal_mm / camera.pixel_mm"),
     key("controller.d_m", [](auto& s) -> auto& { return s.controller.smc.d; }, "m", "distance to the target the controller believes (d_e in (9)), > 0"),
     key("controller.T_s", [](auto& s) -> auto& { return s.controller.smc.T; }, "s", "time to drive the epipoles to zero, T in (18), > 0"),
@@ -278,6 +295,9 @@ std::vector<KeyDef> keyTable() {
     key("controller.fov_axis_margin_px", [](auto& s) -> auto& { return s.controller.smc.fov_axis_margin; }, "px", "margin of the bound on the image of the target's axis point at the robot's distance (the scene's direction), in [0, camera.image_size_px[0] / 2)"),
     degreesKey("controller.fov_reverse_bearing_deg", [](auto& s) -> auto& { return s.controller.smc.fov_reverse_bearing; }, "FOV-aware: a start whose bearing |atan(e_tx(0)/alpha_x)| exceeds this first drives backwards, scene centred, in (0, 90)"),
     degreesKey("controller.fov_switch_bearing_deg", [](auto& s) -> auto& { return s.controller.smc.fov_switch_bearing; }, "FOV-aware: ... until the bearing of the reference e^d_tx reaches this, in (0, fov_reverse_bearing_deg)"),
+    key("controller.pbvs_k_rho", [](auto& s) -> auto& { return s.controller.pbvs.k_rho; }, "1/s", "pbvs: distance gain k_rho of v = k_rho rho, > 0"),
+    key("controller.pbvs_k_alpha", [](auto& s) -> auto& { return s.controller.pbvs.k_alpha; }, "1/s", "pbvs: bearing gain k_alpha of w = k_alpha alpha + k_beta beta, > pbvs_k_rho"),
+    key("controller.pbvs_k_beta", [](auto& s) -> auto& { return s.controller.pbvs.k_beta; }, "1/s", "pbvs: goal-orientation gain k_beta of w = k_alpha alpha + k_beta beta, < 0"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),
@@ -285,6 +305,8 @@ std::vector<KeyDef> keyTable() {
     key("sim.converged_x_m", [](auto& s) -> auto& { return s.sim.converged_x_m; }, "m", "summary: converged if |x_final| <= this (and the phi and target conditions), > 0"),
     key("sim.converged_phi_deg", [](auto& s) -> auto& { return s.sim.converged_phi_deg; }, "deg", "summary: converged if |phi_final| <= this, > 0"),
     key("sim.passed_target_m", [](auto& s) -> auto& { return s.sim.passed_target_m; }, "m", "summary: passed_target if z ever exceeds this, >= 0"),
+    key("sim.converged_z_m", [](auto& s) -> auto& { return s.sim.converged_z_m; }, "m", "summary outcome: `converged` if also |z_final| <= this, else `lateral_only` (README, summary.json keys), > 0"),
+    key("sim.lost_after_s", [](auto& s) -> auto& { return s.sim.lost_after_s; }, "s", "summary outcome: `lost` if no valid measurement in the last this many seconds, > 0"),
 
     key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
@@ -310,7 +332,6 @@ std::vector<KeyDef> keyTable() {
 // ---------------------------------------------------------------------------
 // Loading.
 
-constexpr const char* kSetFile = "--set";
 
 /// Where a key got its value.
 struct Origin {
@@ -365,7 +386,7 @@ public:
       const Location at = where.child(entry.key, entry.key_line);
       if (const KeyDef* def = find(at.key)) {
         const auto previous = origins_.find(at.key);
-        if (previous != origins_.end() && previous->second.file == at.file && at.file != kSetFile) {
+        if (previous != origins_.end() && previous->second.file == at.file && !isOverrideOrigin(at.file)) {
           fail(at, "duplicate key (first given on line " + std::to_string(previous->second.line) + ")");
         }
         def->read(scenario_, entry.value, at);
@@ -380,24 +401,24 @@ public:
     }
   }
 
-  /// Applies one `KEY=VALUE` override.
+  /// Applies one `KEY=VALUE` override; its errors, and the keys it sets, are
+  /// located at
+  /// `--set KEY=VALUE` (overrideOrigin()).
   void applyOverride(const std::string& text) {
+    const std::string origin = overrideOrigin(text);
     const auto equals = text.find('=');
-    if (equals == std::string::npos) {
-      throw InputError(kSetFile, 0, trim(text), "expected KEY=VALUE, got `" + text + "`");
-    }
+    if (equals == std::string::npos) throw InputError(origin, 0, "", "expected KEY=VALUE");
     const std::string name = trim(text.substr(0, equals));
-    if (name.empty()) throw InputError(kSetFile, 0, "", "expected KEY=VALUE with a dotted key, got `" + text + "`");
-    const std::string context = " (in `--set " + text + "`)";
+    if (name.empty()) throw InputError(origin, 0, "", "expected KEY=VALUE with a dotted key");
     try {
-      YamlValue value = parseYamlString(text.substr(equals + 1), kSetFile);
+      YamlValue value = parseYamlString(text.substr(equals + 1), origin);
       forgetLines(value);
       YamlValue root;
       root.kind = YamlValue::Kind::Map;
       root.entries.push_back(YamlEntry{name, 0, std::move(value)});
-      apply(root, Location{kSetFile, "", 0});
+      apply(root, Location{origin, "", 0});
     } catch (const InputError& e) {
-      throw InputError(kSetFile, 0, e.key().empty() ? name : e.key(), e.message() + context);
+      throw InputError(origin, 0, e.key().empty() ? name : e.key(), e.message());
     }
   }
 
@@ -472,7 +493,7 @@ sim::Scenario loadScenario(const std::string& path, const std::vector<std::strin
 
   for (const auto& text : overrides) builder.applyOverride(text);
   const Origin* scene_origin = sceneSetBy();
-  if (scene_origin != nullptr && scene_origin->file == kSetFile && !scenario.scene.empty()) {
+  if (scene_origin != nullptr && isOverrideOrigin(scene_origin->file) && !scenario.scene.empty()) {
     scenario.scene = resolvePath(scenario.scene, fs::current_path().string());
   }
   if (!scenario.scene.empty()) {

@@ -13,7 +13,18 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   nlohmann::ordered_json j;
   j["scenario"] = s.scenario;
   j["converged"] = s.converged;
-  j["final"] = {{"x_m", s.final_pose.x}, {"z_m", s.final_pose.z}, {"phi_deg", s.final_pose.phi * kRadToDeg}};
+  j["lateral_converged"] = s.converged;
+  j["outcome"] = s.outcome;
+  j["final"] = {{"x_m", s.final_pose.x},
+                {"z_m", s.final_pose.z},
+                {"phi_deg", s.final_pose.phi * kRadToDeg},
+                {"distance_m", s.final_distance_m}};
+  j["stop"] = s.stop_t_s >= 0.0 ? nlohmann::ordered_json{{"reason", s.stop_reason},
+                                                         {"t_s", s.stop_t_s},
+                                                         {"x_m", s.stop_pose.x},
+                                                         {"z_m", s.stop_pose.z},
+                                                         {"phi_deg", s.stop_pose.phi * kRadToDeg}}
+                                : nlohmann::ordered_json();
   j["mse_xi_c_px2"] = s.mse_xi_c_px2;
   j["mse_xi_t_px2"] = s.mse_xi_t_px2;
   j["max_abs_v_mps"] = s.max_abs_v_mps;
@@ -43,6 +54,10 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["view_lost_s"] = s.min_visible >= 0 ? nlohmann::ordered_json(s.view_lost_s) : nlohmann::ordered_json();
   j["path_length_m"] = s.path_length_m;
   j["settle_time_s"] = s.settle_time_s >= 0.0 ? nlohmann::ordered_json(s.settle_time_s) : nlohmann::ordered_json();
+  j["handover"] = s.handover;
+  j["handover_start_s"] =
+      s.handover_start_s >= 0.0 ? nlohmann::ordered_json(s.handover_start_s) : nlohmann::ordered_json();
+  j["resection_rows"] = s.resection_rows;
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0.0 ? s.simulated_time_s / wall_time_s : 0.0;
   nlohmann::ordered_json faults;

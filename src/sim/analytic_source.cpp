@@ -19,6 +19,16 @@ void AnalyticSource::measureAt(const geometry::Pose2& pose, control::EpipoleMeas
   m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
   m.initial.e = geometry::thirdViewEpipoles(pose, initial_pose_, alpha_x_);
   m.initial.valid = third_view_ && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
+  // The true relative pose X_t = R X_c + t: the camera's pose in the world (target) frame
+  // (geometry::cameraPoseInWorld, written out here in fixed-size algebra: the ViSP matrices
+  // allocate, and the analytic loop allocates nothing), t normalised as an estimate's, its norm
+  // kept as the scale.
+  const double cphi = std::cos(pose.phi), sphi = std::sin(pose.phi);
+  m.pose.R << cphi, 0.0, -sphi, 0.0, 1.0, 0.0, sphi, 0.0, cphi;
+  const Eigen::Vector3d c(pose.x, 0.0, pose.z);
+  m.pose.distance_m = c.norm();
+  m.pose.valid = m.pose.distance_m > 0.0 && std::isfinite(m.pose.distance_m);
+  m.pose.t = m.pose.valid ? Eigen::Vector3d(c / m.pose.distance_m) : Eigen::Vector3d::Zero();
 }
 
 void AnalyticSource::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& record,
@@ -35,6 +45,7 @@ void AnalyticSource::measure(const geometry::Pose2& pose, control::EpipoleMeasur
     markFrozenImage(record, 0);
     m.valid = false;
     m.initial.valid = false;  // the third view is as stale as the rest
+    m.pose.valid = false;
   }
 }
 

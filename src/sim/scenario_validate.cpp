@@ -74,12 +74,19 @@ void EpipolesConfig::validate() const {
                          " (eight correspondences at least)");
   common::requireAtLeast(degenerate_frames_to_stop, 1, "EpipolesConfig::degenerate_frames_to_stop");
   common::requirePositive(rotation_tolerance, "EpipolesConfig::rotation_tolerance");
+  common::requireFinite(handover_distance, "EpipolesConfig::handover_distance");
+  if (!(handover_distance > 0.0 && handover_distance <= 1.0))
+    throw ConfigError(&handover_distance, "EpipolesConfig::handover_distance",
+                      "expected a number in (0, 1], got " + show(handover_distance));
+  common::requirePositive(resection_threshold_px, "EpipolesConfig::resection_threshold_px");
+  common::requirePositive(resection_max_rms_px, "EpipolesConfig::resection_max_rms_px");
 }
 
 void ControllerConfig::validate() const {
   requireControllerType(type);
   common::requirePositive(focal_mm, "ControllerConfig::focal_mm");
   smc.validate();
+  pbvs.validate();
 }
 
 void SimConfig::validate() const {
@@ -87,6 +94,8 @@ void SimConfig::validate() const {
   common::requirePositive(dt_s, "SimConfig::dt_s");
   common::requirePositive(converged_x_m, "SimConfig::converged_x_m");
   common::requirePositive(converged_phi_deg, "SimConfig::converged_phi_deg");
+  common::requirePositive(converged_z_m, "SimConfig::converged_z_m");
+  common::requirePositive(lost_after_s, "SimConfig::lost_after_s");
   common::requireNonNegative(passed_target_m, "SimConfig::passed_target_m");
 }
 

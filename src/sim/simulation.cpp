@@ -26,6 +26,10 @@ double measurementPeriod(const Scenario& sc) {
 control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   control::EpipolarSmcParams p = sc.controller.smc;
   p.alpha_x = sc.believedAlphaX();
+  // The boundary layers keep the discrete loop gain at most 1 per measurement update: with
+  // measurements in camera frames (estimated epipoles, or frame faults) a new one arrives every
+  // measurement period, and the command computed from it is held that long (at 30 Hz and dt = 10 ms,
+  // a terminal layer sized for dt gave a loop gain of 3.3 per frame: a +-0.5 deg limit cycle of the heading).
   p.control_period = sc.sim.dt_s;
   p.measurement_period = measurementPeriod(sc);
   p.actuator_lag = sc.robot.limits.tau;
@@ -87,8 +91,9 @@ bool Simulation::measure(long k) {
   source_->measure(pose_, measurement_, estimate_, faults_.get());
   // Degenerate and nothing else: a model that does not fit its own points (outliers) says
   // nothing about the parallax, and a rotation-only frame measured the heading.
-  const bool refused_degenerate =
-      (estimate_.flags & kFlagDegenerate) && !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual));
+  // A frame the hand-over measured from the resected pose is not refused.
+  const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) &&
+                                  !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual | kFlagResection));
   // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
   if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
   // One component NaN, the valid flag untouched: the controller itself must refuse to act on it.
@@ -100,7 +105,7 @@ bool Simulation::measure(long k) {
 bool Simulation::step(StepRecord& r) {
   if (k_ >= steps_) return false;
   const double t = time();
-  if (k_ > 0) measure(k_);
+  const bool fresh = k_ == 0 || measure(k_);
   // Degenerate frames whose homography is not a rotation: no parallax usable and no heading.
   // While the controller relies on the target pair's parallax this ends the servo; after it
   // (the SMC: arrival, whose terminal rotation is under way, or step 2) they are held.
@@ -115,6 +120,8 @@ bool Simulation::step(StepRecord& r) {
   r.pose = pose_;
   r.measured = measurement_.e;
   r.measurement_valid = measurement_.valid && std::isfinite(measurement_.e.ecx) && std::isfinite(measurement_.e.etx);
+  if (fresh && r.measurement_valid && !measurement_.rotation_only) last_measured_t_ = t;
+  r.held_s = t - last_measured_t_;
   r.analytic = geometry::analyticEpipoles(pose_, scenario_.camera.alphaX());
   r.reference = state.reference;
   r.sc = state.sc;
@@ -130,6 +137,7 @@ bool Simulation::step(StepRecord& r) {
   r.faults = frame_faults_;
   recordThirdView(state, r);
   r.visible = visibility_ ? visibility_->count(pose_) : -1;
+  if (const ResectionHandover* h = source_->handover()) r.handover = h->record();
 
   pose_ = robot::integrate(pose_, r.applied, scenario_.sim.dt_s);
   ++k_;
@@ -151,10 +159,13 @@ void Simulation::recordThirdView(const control::ControllerState& state, StepReco
 }
 
 RunSummary Simulation::run(const std::function<void(const StepRecord&)>& observer) {
-  RunStatistics stats(scenario_.name, scenario_.controller.smc.T, scenario_.sim.converged_x_m,
-                      scenario_.sim.converged_phi_deg * common::kDegToRad, scenario_.sim.passed_target_m);
+  const SimConfig& sim = scenario_.sim;
+  const OutcomeBounds bounds{sim.converged_x_m, sim.converged_phi_deg * common::kDegToRad, sim.converged_z_m,
+                             sim.passed_target_m, sim.lost_after_s};
+  RunStatistics stats(scenario_.name, scenario_.controller.smc.T, bounds);
   stats.setDepthCorrection(scenario_.controller.smc.depth_correction);
   stats.setVisibility(scenario_.epipoles.estimator.min_points, scenario_.sim.dt_s);
+  stats.setHandover(source_->handover() != nullptr, source_->handover() && source_->handover()->ready());
   StepRecord r;
   while (step(r)) {
     stats.add(r);

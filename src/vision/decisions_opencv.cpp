@@ -2,7 +2,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "decisions.h"
-#include "estimators/opencv_glue.h"
+#include "opencv_glue.h"
 
 namespace episervo {
 namespace vision {

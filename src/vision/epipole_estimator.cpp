@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "decisions.h"
-#include "estimators/model_estimator.h"
+#include "model_estimator.h"
 #include "two_view.h"
 
 namespace episervo {

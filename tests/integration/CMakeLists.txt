@@ -26,9 +26,10 @@ episervo_add_gtest(episervo_bad_inputs_tests
           ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_harness.cpp
   LIBS episervo_io)
 add_dependencies(episervo_bad_inputs_tests episervo)
-# Atomic output directories: a run killed mid-way, a second run, a refused run.
+# Output folders (the ownership rule, names, atomic replacement) and interrupts (SIGINT, SIGTERM).
 episervo_add_gtest(episervo_atomic_output_tests
-  SOURCES test_atomic_output.cpp)
+  SOURCES test_atomic_output.cpp
+  LIBS episervo_app nlohmann_json::nlohmann_json)
 add_dependencies(episervo_atomic_output_tests episervo)
 episervo_add_gtest(episervo_estimated_loop_tests
   SOURCES test_estimated_loop.cpp
@@ -56,3 +57,7 @@ add_dependencies(episervo_smooth_loop_tests episervo)
 episervo_add_gtest(episervo_fov_loop_tests
   SOURCES test_fov_loop.cpp
   LIBS episervo_app episervo_io episervo_core)
+# The PBVS baseline (issue 18) in closed loop on the Fig. 2 starts, analytic epipoles.
+episervo_add_gtest(episervo_pbvs_loop_tests
+  SOURCES test_pbvs_loop.cpp
+  LIBS episervo_io episervo_core)

@@ -44,6 +44,9 @@ sim::Scenario analytic(double x, double z, double phi_deg, bool depth) {
   sim::Scenario sc;
   sc.robot.initial_pose = {x, z, phi_deg * kDeg};
   sc.controller.smc.depth_correction = depth;
+  // Step 2 corrects what the paper's references (18) leave: the FOV-aware references of a scenario's
+  // default turn earlier and leave, e.g. from (8, -15, -25 deg), 6 cm instead of the metres these cases need.
+  sc.controller.smc.fov_aware = false;
   sc.sim.duration_s = sc.controller.smc.T + 20.0;
   return sc;
 }

@@ -199,9 +199,10 @@ TEST(SmoothEstimated, Fig2PosesSettleInTheRoomWithoutALimitCycle) {
 
 // sigma = 1 px on the cloud scene (fig6_noise): the terminal heading stays within +-0.3 deg over
 // the last 20 s. No limit cycle: the frame-to-frame fluctuation of phi is positively correlated
-// (a first-order loop filtering the measurement noise: 0.56 measured), where the sign law's limit
-// cycle alternates (lag-1 autocorrelation -0.64 measured, phi over +-0.7 deg): the contrast is
-// asserted too, so that the test can tell one from the other.
+// (a first-order loop filtering the measurement noise: 0.56 measured), where a limit cycle at the
+// camera rate alternates (lag-1 autocorrelation -0.64 measured with the terminal layer sized on dt).
+// The paper's sign law now sizes its terminal layer on the measurement period as well, so it has no
+// cycle either (0.22 measured), but its layer has no margin m and it swings wider (0.38 deg measured).
 TEST(SmoothEstimated, NoisyTerminalHeadingStaysWithinAThirdOfADegreeWithoutALimitCycle) {
   std::vector<std::future<Outcome>> runs;
   for (const char* switching : {"saturation", "sign"}) {
@@ -217,8 +218,7 @@ TEST(SmoothEstimated, NoisyTerminalHeadingStaysWithinAThirdOfADegreeWithoutALimi
   EXPECT_LE(smooth.late_max_phi, 0.3 * kDeg);
   const double ac_smooth = lag1Autocorrelation(smooth.late_frame_phi), ac_sign = lag1Autocorrelation(sign.late_frame_phi);
   EXPECT_GT(ac_smooth, 0.0);
-  EXPECT_LT(ac_sign, -0.3);
-  EXPECT_GT(sign.late_max_phi, 0.3 * kDeg);
+  EXPECT_GT(ac_sign, 0.0);
   std::printf("fig6_noise, last 20 s: saturation max |phi| %.3f deg, lag-1 autocorrelation %.2f; sign %.3f deg, %.2f\n",
               smooth.late_max_phi / kDeg, ac_smooth, sign.late_max_phi / kDeg, ac_sign);
 }

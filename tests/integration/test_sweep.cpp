@@ -175,9 +175,14 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
     for (const char* c : {"seed", "robot.initial_pose.x_m", "robot.initial_pose.z_m", "robot.initial_pose.phi_deg",
                           "controller.kc", "camera.image_size_px", "epipoles.estimator", "converged", "final_x_m",
                           "final_z_m", "final_phi_deg", "max_abs_v_mps", "max_abs_w_radps", "law_switches",
-                          "reversals_v", "reversals_w", "total_variation_v_mps", "total_variation_w_radps", "error"})
+                          "outcome", "reversals_v", "reversals_w", "total_variation_v_mps", "total_variation_w_radps",
+                          "error"})
       EXPECT_TRUE(rows[i].count(c)) << c;
     EXPECT_EQ(rows[i].at("error"), "");
+    const std::string outcome = rows[i].at("outcome");
+    EXPECT_TRUE(outcome == "converged" || outcome == "lateral_only" || outcome == "stopped" || outcome == "lost" ||
+                outcome == "failed")
+        << outcome;
     const double x = std::stod(rows[i].at("robot.initial_pose.x_m"));
     const double kc = std::stod(rows[i].at("controller.kc"));
     EXPECT_TRUE(x >= -6 && x < 6) << x;
@@ -190,6 +195,17 @@ TEST_F(Sweep, WritesTheTrialsTableAndTheSummary) {
   std::ifstream js(path("out") + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["trials"], 13);
+  // Trials per outcome: the five words, summing to the trials, as trials.csv says.
+  std::uint64_t total = 0;
+  for (const char* o : {"converged", "lateral_only", "stopped", "lost", "failed"}) {
+    ASSERT_TRUE(j["outcomes"].contains(o)) << o;
+    std::uint64_t n = 0;
+    for (const auto& row : rows) n += row.at("outcome") == o ? 1 : 0;
+    EXPECT_EQ(j["outcomes"][o].get<std::uint64_t>(), n) << o;
+    total += n;
+  }
+  EXPECT_EQ(total, 13u);
+  EXPECT_NE(r.output.find(" succeeded ("), std::string::npos) << r.output;
   for (const char* k : {"successes", "success_rate", "failed_ids", "failed", "percentiles"}) EXPECT_TRUE(j.contains(k)) << k;
   for (const char* k : {"abs_final_x_m", "abs_final_phi_deg", "abs_final_z_m"})
     for (const char* p : {"p50", "p90", "p99", "max"}) EXPECT_TRUE(j["percentiles"][k].contains(p)) << k << " " << p;
@@ -275,9 +291,11 @@ TEST_F(Sweep, ResumeAfterAnInterruptionKeepsTheFlushedRowsAndDropsACutLine) {
   const std::string sweep = write("s.yaml", smallSweep());
   ASSERT_EQ(sweepIn(sweep, path("ref")).status, 0);
 
-  // What an interrupted run leaves: sweep.json and a partial file, its last line cut.
+  // What an interrupted run leaves: its marker, sweep.json and a partial file, its last line cut
+  // (a SIGKILL; SIGINT and SIGTERM end the trials under way without a row: test_atomic_output.cpp).
   const std::string out = path("out");
   fs::create_directories(out);
+  fs::copy_file(path("ref") + "/.episervo.json", out + "/.episervo.json");
   fs::copy_file(path("ref") + "/sweep.json", out + "/sweep.json");
   const auto ref = lines(readFile(path("ref") + "/trials.csv"));
   std::string partial = ref[0] + ",wall_time_s\n";

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -99,7 +100,9 @@ int RunPage::status_ = -1;
 
 TEST_F(RunPage, IsSelfContainedAndCarriesTheRunsData) {
   ASSERT_EQ(status_, 0) << *err_;
-  EXPECT_EQ(*err_, "");
+  // The only line on stderr: the disk-use estimate printed after the first frame (README, images).
+  EXPECT_EQ(err_->rfind("episervo: images: about ", 0), 0u) << *err_;
+  EXPECT_EQ(std::count(err_->begin(), err_->end(), '\n'), 1) << *err_;
   ASSERT_TRUE(fs::is_regular_file(run() / "index.html"));
   const std::string html = readFile(run() / "index.html");
   // No network: nothing loaded from elsewhere (the SVG namespace is a name, not a request).

@@ -141,7 +141,7 @@ TEST(ChatteringStatistics, ReversalsSkipTheDeadZoneAndTotalVariationSumsTheSteps
 }
 
 TEST(ChatteringStatistics, RunStatisticsCountWhatTheRobotDidAndWhatTheLawAsked) {
-  sim::RunStatistics stats("s", 100.0, 0.01, 0.01, 0.01);
+  sim::RunStatistics stats("s", 100.0, sim::OutcomeBounds{});
   sim::StepRecord r;
   const double asked[] = {1.0, -1.0, 1.0, -1.0};
   const double did[] = {0.1, 0.2, 0.3, 0.2};

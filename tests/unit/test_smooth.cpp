@@ -166,25 +166,28 @@ TEST(Switching, TerminalRotationOnHeldFramesReachesZeroWithoutCrossing) {
     EXPECT_EQ(crossings, 0) << alpha_true;
     EXPECT_LT(std::fabs(pose.phi), 1e-6);
   }
-  // Sign keeps the paper's layer on dt: at T_m = 4 dt it crosses (the limit cycle at the camera rate).
+  // Sign sizes its terminal layer on the measurement period too, Phi = alpha N T_m (the terminal phase
+  // is this project's, not the paper's): the loop factor per held frame is 1 - alpha_true / alpha = 0
+  // here, so no limit cycle. Sized on dt (measurement_period 0, the analytic case) with frames held
+  // 4 dt, the factor would be -3: the +-0.46 deg cycle at the camera rate of the README.
   ctl::EpipolarSmcParams p;
   p.switching = ctl::Switching::Sign;
   p.control_period = dt;
   p.measurement_period = Tm;
   ctl::EpipolarSmcTask task(p);
-  EXPECT_NEAR(task.terminalBoundaryLayer(), kAlpha * 0.4 * dt, 1e-12);
+  EXPECT_NEAR(task.terminalBoundaryLayer(), kAlpha * 0.4 * Tm, 1e-12);
   task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}));
   geo::Pose2 pose{-0.001, -0.03, -6.0 * kDeg};
   ctl::EpipoleMeasurement held = measure(pose);
-  int crossings = 0;
+  double late_amplitude = 0.0;  // max |phi| over the last 1000 periods (10 s)
   for (int k = 0; k < 2000; ++k) {
     if (k % 4 == 0) held = measure(pose);
     const vpColVector& u = task.computeControlLaw(110.0, held);
-    const geo::Pose2 next = rob::integrate(pose, {u[0], u[1]}, dt);
-    if (next.phi * pose.phi < 0.0) ++crossings;
-    pose = next;
+    pose = rob::integrate(pose, {u[0], u[1]}, dt);
+    if (k >= 1000) late_amplitude = std::max(late_amplitude, std::fabs(pose.phi));
   }
-  EXPECT_GT(crossings, 100);
+  // 1e-4 rad = 0.006 deg, 80x below the cycle of the dt-sized layer.
+  EXPECT_LT(late_amplitude, 1e-4);
 }
 
 TEST(Switching, RegularisedInverseIsWithinOnePercentOutsideTenEpsAndBounded) {
@@ -291,11 +294,12 @@ TEST(Switching, SuperTwistingRejectsADisturbanceOfBoundedDerivative) {
 }
 
 // controller.switching = sign is the paper's law bit for bit: (14) with sign(s), (15) with
-// sign(s_t b), the terminal layer on dt, the reference at t, d_e in (9), no arrival by schedule.
+// sign(s_t b), the reference at t, d_e in (9), no arrival by schedule; the terminal phase (not the
+// paper's) has its layer on the interval between measurements, max(dt, measurement_period).
 TEST(Switching, SignIsThePapersLawExactly) {
   ctl::EpipolarSmcParams p;
   p.switching = ctl::Switching::Sign;
-  p.measurement_period = 0.04;  // ignored by sign
+  p.measurement_period = 0.04;  // sizes the terminal layer only
   ctl::EpipolarSmcTask task(p);
   const geo::Pose2 start{-3.0, -8.0, -30.0 * kDeg};
   task.initialize(measure(start));
@@ -330,7 +334,7 @@ TEST(Switching, SignIsThePapersLawExactly) {
     }
   }
   EXPECT_EQ(task.scheduledDistance(99.9), 12.0);
-  EXPECT_DOUBLE_EQ(task.terminalBoundaryLayer(), std::max(2.0, kAlpha * 0.4 * 0.01));
+  EXPECT_DOUBLE_EQ(task.terminalBoundaryLayer(), std::max(2.0, kAlpha * 0.4 * 0.04));
 }
 
 // Smooth modes evaluate the references at the measurement's time: a measurement held between

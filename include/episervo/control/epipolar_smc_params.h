@@ -1,4 +1,6 @@
 #pragma once
+
+#include <algorithm>
 /// \file epipolar_smc_params.h
 /// \brief The parameters of the commuted sliding-mode servo (control/epipolar_smc_task.h), with
 ///        their defaults (the paper's, Section VI) and validate() (epipolar_smc_params.cpp).
@@ -56,6 +58,9 @@ struct EpipolarSmcParams : DecouplingGains {
   double fov_switch_bearing = 36.0 * M_PI / 180.0;   ///< beta_sw: the reverse ends at this bearing [rad], < beta_rev
   /// The bound on |e_cx| [px]: fov_half_width - fov_margin.
   double ecxMax() const { return fov_half_width - fov_margin; }
+  /// The interval between measurement updates [s]: max(control_period, measurement_period). The
+  /// paper's (Sign) terminal and depth layers are sized on it.
+  double updatePeriod() const { return std::max(control_period, measurement_period); }
   /// Throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first bad member.
   /// The margins are checked against fov_half_width by the task (validateFieldOfView()), since a scenario
   /// derives the half width from its camera (it checks the margins against the image itself).

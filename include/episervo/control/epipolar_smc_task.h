@@ -25,8 +25,9 @@
 ///    (\f$e_{cx} = \alpha_x\tan(\phi-\psi)\f$, \f$e_{tx} = -\alpha_x\tan\psi\f$), whatever the
 ///    true \f$\alpha_x\f$ and d; \f$\Phi = \max(\Phi_0, \alpha_{x,e} N\,\Delta t)\f$ keeps the
 ///    discrete loop gain at most 1 (no limit cycle). When a measurement is rotation-only
-///    (no parallax: estimated epipoles at the goal), the same rotation uses
-///    \f$\alpha_{x,e}\tan\phi\f$ in place of \f$e_{cx}-e_{tx}\f$ (equal to first order).
+///    (no parallax: estimated epipoles at the goal), or carries a measured heading (the near-goal
+///    hand-over), the same rotation uses \f$\alpha_{x,e}\tan\phi\f$ in place of \f$e_{cx}-e_{tx}\f$
+///    (equal to first order).
 ///
 /// The quantities \f$\sin(\phi-\psi), \cos^2(\phi-\psi), \cos^2\psi\f$ come from the epipoles and the
 /// branch (geometry::anglesFromEpipoles), with \f$d = d_e > 0\f$ and \f$\alpha_x = \alpha_{x,e}\f$ the

@@ -5,7 +5,7 @@
 /// The epipoles and their branch are what the commuted SMC uses. A measurement source that has
 /// them also gives the image points they were estimated from and the relative pose of the
 /// estimate, for controllers that servo on points (IBVS) or on the pose (PBVS); the analytic
-/// source leaves them empty.
+/// source gives no points and the true relative pose, with its scale.
 
 #include <Eigen/Core>
 
@@ -27,7 +27,10 @@ struct ThirdViewMeasurement {
 struct RelativePose {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
-  bool valid = false;  ///< false: not measured (analytic source) or refused
+  bool valid = false;  ///< false: not measured or refused
+  /// The distance between the camera centres [m] when the source knows it (analytic: the true
+  /// one); 0 when it does not (estimated: images give no scale).
+  double distance_m = 0.0;
 };
 
 /// One measurement, as a controller receives it.
@@ -39,13 +42,18 @@ struct EpipoleMeasurement {
   /// only the rotation to the target view is known, as `phi` (from the infinite homography).
   /// The task then enters the terminal phase and turns in place to phi = 0.
   bool rotation_only = false;
-  double phi = 0.0;              ///< with rotation_only: heading relative to the target view [rad]
+  double phi = 0.0;              ///< with rotation_only or heading_measured: heading relative to the target view [rad]
   ThirdViewMeasurement initial;  ///< the pair (initial, current), used by step 2 only
+  /// The heading is measured (the near-goal hand-over's resected pose, sim/resection_handover.h): the
+  /// terminal rotation then turns on alpha_x tan(phi), as for a rotation-only measurement, instead of on
+  /// its proxy e_cx - e_tx (equal to first order, whose noise grows as the robot nears the target's plane).
+  bool heading_measured = false;
   /// The correspondences of the frame (estimated source: current[i] and target[i] are the images
   /// of one landmark, absolute pixels, noise and outliers included), owned by the source and
   /// valid until its next frame; nullptr with the analytic source.
   const vision::Correspondences* points = nullptr;
-  /// The relative pose of the estimate (estimated source, when the estimate was accepted).
+  /// The relative pose: of the estimate (estimated source, when the estimate was accepted), or
+  /// the true one (analytic source).
   RelativePose pose;
   /// Time the measurement was taken [s] (the camera frame's); negative: unknown, taken as the
   /// current time. The smooth switching modes evaluate the references at this time, so that a

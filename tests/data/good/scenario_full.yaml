@@ -27,8 +27,12 @@ epipoles:
   rotation_tolerance: 0.07
   refit_threshold_px: 2.5
   max_sampson_rms_px: 6
+  handover: resection
+  handover_distance: 0.3
+  resection_threshold_px: 5
+  resection_max_rms_px: 3.5
 controller:
-  type: epipolar_smc
+  type: pbvs
   focal_mm: 6.3
   d_m: 10
   T_s: 80
@@ -56,6 +60,9 @@ controller:
   fov_axis_margin_px: 10
   fov_reverse_bearing_deg: 42
   fov_switch_bearing_deg: 35
+  pbvs_k_rho: 0.25
+  pbvs_k_alpha: 0.6
+  pbvs_k_beta: -0.12
 sim:
   dt_s: 0.02
   duration_s: 90
@@ -63,6 +70,8 @@ sim:
   converged_x_m: 0.02
   converged_phi_deg: 0.75
   passed_target_m: 0.02
+  converged_z_m: 0.2
+  lost_after_s: 2
 output:
   images: every_n
   images_every_n: 5

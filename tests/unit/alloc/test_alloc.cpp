@@ -44,6 +44,9 @@
 #include "episervo/io/scene_yaml.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/simulation.h"
+#include "episervo/vision/camera.h"
+#include "episervo/vision/epipole_estimator.h"
+#include "episervo/vision/planar_fundamental.h"
 
 #if !EPISERVO_ALLOC_HOOKS
 extern "C" {
@@ -392,6 +395,13 @@ es::Scenario analyticScenario(const eg::Pose2& pose) {
   return sc;
 }
 
+/// Runs \p sim to its end and counts what those steps allocate; \p steps gets their number.
+Counters countTheRest(es::Simulation& sim, es::StepRecord& r, long& steps) {
+  Counting counting;
+  while (sim.step(r)) ++steps;
+  return counting.counters();
+}
+
 // The whole loop of Simulation::step with one preallocated StepRecord: Fig. 2 (a, b, c) and
 // Fig. 4 (a singular start), analytic epipoles, 120 s at 10 ms; the first 10 periods are warm-up.
 // The paper's law with the plain saturation, and the default (saturation) through the small
@@ -412,16 +422,11 @@ TEST(Allocations, SimulationStepAllocatesNothingAfterWarmUp) {
       es::Simulation sim(sc);
       es::StepRecord r;
       for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
-      Counters counted;
       long steps = 0;
-      {
-        Counting counting;
-        while (sim.step(r)) ++steps;
-        counted = counting.counters();
-      }
+      const Counters counted = countTheRest(sim, r, steps);
       EXPECT_EQ(steps, 12001 - 10);
-      EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg << "): "
-                                    << counted.news << " operator new, " << counted.mallocs << " malloc\n"
+      EXPECT_EQ(counted.total(), 0) << "start (" << start.x << ", " << start.z << ", " << start.phi / kDeg
+                                    << "): " << counted.news << " operator new, " << counted.mallocs << " malloc\n"
                                     << firstAllocationStack();
     }
   }
@@ -544,6 +549,73 @@ TEST(Allocations, DepthStepAllocatesNothingAfterWarmUp) {
   EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
 }
 
+// The planar-motion solvers (vision/planar_fundamental.h) on a frame of 120 correspondences (sigma = 1 px,
+// 20 % outliers): once their workspace holds the points, the linear fit, the Sampson refinement, the
+// relative pose and RANSAC allocate nothing; nor does EpipoleEstimator::estimate with `planar` or
+// `planar_ransac`.
+TEST(Allocations, PlanarSolversAllocateNothingAfterWarmUp) {
+  namespace ev = episervo::vision;
+  const ev::CameraModel camera(600.0, 600.0, 640, 480);
+  episervo::common::Random rng(5, 0);
+  ev::Scene scene;
+  for (int i = 0; i < 160; ++i)
+    scene.landmarks.push_back({{rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 0.5), rng.uniform(2.0, 14.0)}, {1, 0, 0}});
+  ev::ImagePoints target_image, current_image;
+  ev::projectLandmarks(scene, eg::Pose2{}, camera, target_image);
+  ev::projectLandmarks(scene, eg::Pose2{-1.0, -4.0, -10.0 * kDeg}, camera, current_image);
+  ev::Correspondences matches;
+  ev::matchCorrespondences(current_image, target_image, matches);
+  ev::corruptCurrentPoints(matches, {1.0, 0.2}, camera, rng);
+  std::vector<Eigen::Vector2d> current, target;
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    current.push_back(camera.toCentred(matches.current[i]));
+    target.push_back(camera.toCentred(matches.target[i]));
+  }
+  ASSERT_GE(current.size(), 100u);
+  const ev::PlanarPoints points{current.data(), target.data(), current.size()};
+  ev::PlanarRansacOptions options;
+  options.threshold_px = 3.0;
+  options.cheirality = {600.0, 600.0};
+  ev::PlanarWorkspace workspace;
+  ev::PlanarFundamental model;
+  ev::PlanarMotion motion;
+  ASSERT_TRUE(ev::ransacPlanar(points, options, workspace, model).success);  // warm-up: sizes the workspace
+  Counters counted;
+  double sink = 0.0;
+  {
+    Counting counting;
+    for (int i = 0; i < 100; ++i) {
+      ev::PlanarFundamental linear;
+      sink += ev::fitPlanarLinear(points, linear);
+      sink += ev::refinePlanarSampson(points, linear, workspace);
+      sink += static_cast<double>(ev::planarRelativePose(linear, options.cheirality, points, nullptr, motion,
+                                                         workspace.front.data()));
+      options.seed = static_cast<std::uint64_t>(i);
+      sink += static_cast<double>(ev::ransacPlanar(points, options, workspace, model).inliers);
+    }
+    counted = counting.counters();
+  }
+  EXPECT_TRUE(std::isfinite(sink));
+  EXPECT_EQ(counted.total(), 0) << firstAllocationStack();
+
+  // The whole estimate (the pipeline: the planar model, the residual gate, the degeneracy test and the
+  // branch with the default fast decisions), after one warm-up call.
+  for (const char* method : {"planar", "planar_ransac"}) {
+    ev::EstimatorOptions o;
+    o.method = method;
+    o.ransac_threshold_px = 3.0;
+    ev::EpipoleEstimator estimator(o);
+    ev::EpipoleEstimate estimate;
+    estimator.estimate(matches, camera, estimate);
+    {
+      Counting counting;
+      for (int i = 0; i < 20; ++i) sink += static_cast<double>(estimator.estimate(matches, camera, estimate).inliers);
+      counted = counting.counters();
+    }
+    EXPECT_EQ(counted.total(), 0) << method << "\n" << firstAllocationStack();
+  }
+}
+
 // Visibility (the `visible` column) on every period of an analytic run with the room scene, with the
 // FOV-aware controller (its guard and references) and the paper's: nothing is allocated per period.
 TEST(Allocations, AnalyticRunWithASceneAllocatesNothingAfterWarmUp) {
@@ -555,13 +627,8 @@ TEST(Allocations, AnalyticRunWithASceneAllocatesNothingAfterWarmUp) {
     es::StepRecord r;
     for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.step(r));
     ASSERT_GT(r.visible, 0);
-    Counters counted;
     long steps = 0;
-    {
-      Counting counting;
-      while (sim.step(r)) ++steps;
-      counted = counting.counters();
-    }
+    const Counters counted = countTheRest(sim, r, steps);
     EXPECT_EQ(steps, 12001 - 10);
     EXPECT_EQ(counted.total(), 0) << (fov ? "FOV-aware: " : "paper: ") << counted.news << " operator new, "
                                   << counted.mallocs << " malloc\n"

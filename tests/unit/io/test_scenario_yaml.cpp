@@ -90,12 +90,20 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.smc.fov_axis_margin, b.controller.smc.fov_axis_margin);
   EXPECT_EQ(a.controller.smc.fov_reverse_bearing, b.controller.smc.fov_reverse_bearing);
   EXPECT_EQ(a.controller.smc.fov_switch_bearing, b.controller.smc.fov_switch_bearing);
+  EXPECT_EQ(a.controller.type, b.controller.type);
+  EXPECT_EQ(a.controller.pbvs.k_rho, b.controller.pbvs.k_rho);
+  EXPECT_EQ(a.controller.pbvs.k_alpha, b.controller.pbvs.k_alpha);
+  EXPECT_EQ(a.controller.pbvs.k_beta, b.controller.pbvs.k_beta);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_ratio, b.epipoles.estimator.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_px, b.epipoles.estimator.min_parallax_px);
   EXPECT_EQ(a.epipoles.rotation_tolerance, b.epipoles.rotation_tolerance);
   EXPECT_EQ(a.epipoles.estimator.refit_threshold_px, b.epipoles.estimator.refit_threshold_px);
   EXPECT_EQ(a.epipoles.estimator.max_sampson_rms_px, b.epipoles.estimator.max_sampson_rms_px);
+  EXPECT_EQ(a.epipoles.handover, b.epipoles.handover);
+  EXPECT_EQ(a.epipoles.handover_distance, b.epipoles.handover_distance);
+  EXPECT_EQ(a.epipoles.resection_threshold_px, b.epipoles.resection_threshold_px);
+  EXPECT_EQ(a.epipoles.resection_max_rms_px, b.epipoles.resection_max_rms_px);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
   EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
@@ -153,7 +161,8 @@ TEST_P(BadScenario, IsRefusedWithKeyAndLine) {
   EXPECT_EQ(e.key(), c.key);
   EXPECT_EQ(e.line(), c.line);
   EXPECT_NE(e.message().find(c.contains), std::string::npos) << e.what();
-  const std::string location = path + ":" + std::to_string(c.line) + ": " + (e.key().empty() ? "" : e.key() + ": ");
+  // `FILE:LINE: `, or `FILE: ` when there is no line (a default value's error).
+  const std::string location = io::locationPrefix(path, c.line) + (e.key().empty() ? "" : e.key() + ": ");
   EXPECT_EQ(std::string(e.what()), location + e.message());
 }
 
@@ -180,7 +189,7 @@ const BadCase kBadScenarios[] = {
   {"inf_in_list.yaml",                 "robot.initial_pose[1]", 5, "infinity is not allowed"},
   {"list_wrong_length.yaml",           "robot.initial_pose",    3, "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
   {"bad_enum.yaml",                    "epipoles.source",       3, "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
-  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential"},
+  {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential|planar|planar_ransac"},
   {"syntax_error.yaml",                "",                      4, "invalid YAML"},
   {"not_a_map.yaml",                   "",                      2, "expected a map of scenario keys"},
   {"two_documents.yaml",               "",                      4, "expected one YAML document"},
@@ -292,8 +301,6 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
     // Analytic epipoles refuse image noise and outliers (they act on image points): this
     // fixture sets both, so the default of epipoles.source is checked on its own below.
     if (doc.name == "epipoles.source") continue;
-    // One controller is registered (sim/controllers.cpp): the fixture can only name the default.
-    if (doc.name == "controller.type") continue;
     const sim::Scenario reset =
         io::loadScenario(dataPath("good/scenario_full.yaml"), {doc.name + "=" + doc.default_value});
     EXPECT_NE(io::resolvedScenarioYaml(reset), full) << doc.name;
@@ -366,8 +373,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 6 + camera 6 + epipoles 11 + controller 28 + sim 6 + output 5 + faults 11
-  EXPECT_EQ(docs.size(), 75u);
+  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 31 (3 of them pbvs) + sim 8 + output 5 + faults 11
+  EXPECT_EQ(docs.size(), 84u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -492,18 +499,19 @@ class BadOverrides : public testing::TestWithParam<BadOverride> {};
 TEST_P(BadOverrides, AreRefusedAtSet) {
   const BadOverride& c = GetParam();
   const InputError e = errorOf([&] { io::loadScenario(dataPath("good/scenario_minimal.yaml"), {c.text}); });
-  EXPECT_EQ(e.file(), "--set");
+  // Located at the override itself: `--set TEXT: KEY: MESSAGE` (no line).
+  EXPECT_EQ(e.file(), std::string("--set ") + c.text);
   EXPECT_EQ(e.line(), 0);
   EXPECT_EQ(e.key(), c.key);
   EXPECT_NE(e.message().find(c.contains), std::string::npos) << e.what();
-  EXPECT_EQ(std::string(e.what()).rfind("--set:0: ", 0), 0u) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind(io::locationPrefix(std::string("--set ") + c.text, 0), 0), 0u) << e.what();
 }
 
 // clang-format off
 const BadOverride kBadOverrides[] = {
   {"robot.max_v=1",                "robot.max_v",           "unknown key; did you mean `robot.max_v_mps`?"},
   {"nosuchkey=1",                  "nosuchkey",             "unknown key"},
-  {"camera.noise_px",              "camera.noise_px",       "expected KEY=VALUE"},
+  {"camera.noise_px",              "",                      "expected KEY=VALUE"},
   {"=5",                           "",                      "expected KEY=VALUE"},
   {"camera.noise_px=abc",          "camera.noise_px",       "expected a number, got \"abc\""},
   {"camera.noise_px=",             "camera.noise_px",       "expected a number, got nothing"},
@@ -526,7 +534,9 @@ INSTANTIATE_TEST_SUITE_P(Set, BadOverrides, testing::ValuesIn(kBadOverrides));
 
 TEST(Overrides, MessageQuotesTheOverride) {
   const InputError e = errorOf([] { io::loadScenario(dataPath("good/scenario_minimal.yaml"), {"robot.max_v=1"}); });
-  EXPECT_NE(e.message().find("--set robot.max_v=1"), std::string::npos) << e.what();
+  // The override is the error's origin: what() starts with it, whole.
+  EXPECT_EQ(e.file(), "--set robot.max_v=1");
+  EXPECT_EQ(std::string(e.what()).rfind("--set robot.max_v=1: robot.max_v: ", 0), 0u) << e.what();
 }
 
 // ---------------------------------------------------------------------------

@@ -23,9 +23,8 @@ using namespace episervo::vision::testing;
 
 namespace {
 
-const std::string kAllMethods[] = {"fm_8point", "fm_ransac",
-                                       "usac_magsac", "usac_accurate",
-                                       "essential"};
+const std::string kAllMethods[] = {"fm_8point", "fm_ransac", "usac_magsac", "usac_accurate",
+                                   "essential", "planar",    "planar_ransac"};
 
 /// Direction error [deg] of the current epipole, atan(ecx / alpha), modulo pi (the epipole
 /// is a projective point: +-infinity are the same direction).
@@ -79,7 +78,8 @@ TEST(EstimatorOptions, ValidateRejectsBadValues) {
                std::invalid_argument);
   EXPECT_THROW(ev::EpipoleEstimator(bad([](auto& o) { o.method = "fm_9point"; })), std::invalid_argument);
   EXPECT_EQ(ev::estimatorNames(),
-            (std::vector<std::string>{"fm_8point", "fm_ransac", "usac_magsac", "usac_accurate", "essential"}));
+            (std::vector<std::string>{"fm_8point", "fm_ransac", "usac_magsac", "usac_accurate", "essential", "planar",
+                                      "planar_ransac"}));
   EXPECT_STREQ(ev::toString(ev::Decisions::Fast), "fast");
   EXPECT_STREQ(ev::toString(ev::Decisions::OpenCv), "opencv");
 }
@@ -630,13 +630,7 @@ TEST(EpipoleRefit, ShortBaselineWithOutliersComesCloseToTheOracle) {
     ev::addPixelNoise(m.target, 1.0, rng);
     ev::corruptCurrentPoints(m, {1.0, 0.2}, camera, rng);
     ev::Correspondences truth_only;
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      if (m.is_outlier[i]) continue;
-      truth_only.ids.push_back(m.ids[i]);
-      truth_only.current.push_back(m.current[i]);
-      truth_only.target.push_back(m.target[i]);
-      truth_only.is_outlier.push_back(0);
-    }
+    trueInliersOf(m, truth_only);
     const double ecx_true = eg::analyticEpipoles(pose, kAlpha).ecx;
     ev::EpipoleEstimate eo, ep, er;
     const ev::EstimatorStats so = oracle.estimate(truth_only, camera, eo);
