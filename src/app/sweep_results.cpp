@@ -296,7 +296,9 @@ std::string percentText(std::uint64_t part, std::uint64_t whole) {
 }
 
 std::vector<std::pair<std::string, std::uint64_t>> countOutcomes(const io::SweepDefinition& s, const Rows& rows) {
-  const std::size_t column = sweepColumns(s).size() - 2;  // outcome, just before error
+  const std::vector<std::string> columns = sweepColumns(s);
+  const std::size_t column =
+      static_cast<std::size_t>(std::find(columns.begin(), columns.end(), "outcome") - columns.begin());
   std::vector<std::pair<std::string, std::uint64_t>> counts;
   for (const char* o : sim::kOutcomes) counts.emplace_back(o, 0);
   for (const auto& [id, row] : rows)

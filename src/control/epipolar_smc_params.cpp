@@ -24,6 +24,14 @@ void EpipolarSmcParams::validate() const {
   requireNonNegative(singular_amplitude, "EpipolarSmcParams::singular_amplitude");
   requireNonNegative(boundary_layer, "EpipolarSmcParams::boundary_layer");
   requirePositive(control_period, "EpipolarSmcParams::control_period");
+  requireNonNegative(measurement_period, "EpipolarSmcParams::measurement_period");
+  if (switching != Switching::Sign && switching != Switching::Saturation && switching != Switching::SuperTwisting)
+    throw ConfigError(&switching, "EpipolarSmcParams::switching", "expected sign, saturation or super_twisting");
+  requireAtLeast(layer_margin, 1.0, "EpipolarSmcParams::layer_margin");
+  requirePositive(sta_L, "EpipolarSmcParams::sta_L");
+  requirePositive(arrival_distance, "EpipolarSmcParams::arrival_distance");
+  requireNonNegative(actuator_lag, "EpipolarSmcParams::actuator_lag");
+  requireNonNegative(max_w_rate, "EpipolarSmcParams::max_w_rate");
   requirePositive(Mz, "EpipolarSmcParams::Mz");
   requirePositive(depth_boundary_layer, "EpipolarSmcParams::depth_boundary_layer");
   requireOpen(depth_min_bearing, 0.0, kHalfPi, "(0, pi/2)", "EpipolarSmcParams::depth_min_bearing");

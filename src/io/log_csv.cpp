@@ -19,7 +19,7 @@ const std::vector<std::string>& logColumns() {
       "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
       "faults", "fault",
       "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal", "visible",
+      "initial_valid", "initial_inliers", "initial_refusal", "v_drive_mps", "w_drive_radps", "visible",
       "handover", "resection_inliers", "resection_rms_px", "resection_x", "resection_z", "resection_phi_rad",
       "resection_refusal", "held_s"};
   return columns;
@@ -111,6 +111,8 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, static_cast<long>(tv.valid ? 1 : 0));
   p = put(p, end, static_cast<long>(tv.inliers));
   p = put(p, tv.refusal ? tv.refusal : "");
+  p = put(p, end, r.drive.v);
+  p = put(p, end, r.drive.w);
   p = put(p, end, static_cast<long>(r.visible));
   const sim::HandoverRecord& h = r.handover;
   p = put(p, end, static_cast<long>(h.used ? 1 : 0));

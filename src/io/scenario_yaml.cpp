@@ -38,6 +38,13 @@ std::vector<std::pair<std::string, sim::EpipolesConfig::Source>> enumNames(sim::
   return {{"analytic", S::Analytic}, {"estimated", S::Estimated}};
 }
 
+std::vector<std::pair<std::string, control::Switching>> enumNames(control::Switching) {
+  using W = control::Switching;
+  std::vector<std::pair<std::string, control::Switching>> names;
+  for (const W w : {W::Sign, W::Saturation, W::SuperTwisting}) names.emplace_back(control::toString(w), w);
+  return names;
+}
+
 std::vector<std::pair<std::string, sim::EpipolesConfig::Handover>> enumNames(sim::EpipolesConfig::Handover) {
   using H = sim::EpipolesConfig::Handover;
   return {{"off", H::Off}, {"resection", H::Resection}};
@@ -219,6 +226,7 @@ KeyDef estimatorKey(std::string name, Access access, std::string unit, std::stri
   return def;
 }
 using Images = sim::OutputConfig::Images;
+using Switching = control::Switching;
 using Handover = sim::EpipolesConfig::Handover;
 using ImageFormat = sim::OutputConfig::ImageFormat;
 
@@ -232,6 +240,9 @@ std::vector<KeyDef> keyTable() {
     key("robot.initial_pose", [](auto& s) -> auto& { return s.robot.initial_pose; }, "[m, m, deg]", "initial pose [x_m, z_m, phi_deg]; z < 0 (behind the target), |phi| < 90"),
     key("robot.max_v_mps", [](auto& s) -> auto& { return s.robot.limits.max_v; }, "m/s", "|v| saturation (actuator limit), > 0"),
     key("robot.max_w_radps", [](auto& s) -> auto& { return s.robot.limits.max_w; }, "rad/s", "|w| saturation (actuator limit), > 0"),
+    key("robot.max_a_mps2", [](auto& s) -> auto& { return s.robot.limits.max_a; }, "m/s^2", "|dv/dt| limit of the drive, applied after the velocity saturation (README, Actuators); 0 = none, >= 0"),
+    key("robot.max_alpha_radps2", [](auto& s) -> auto& { return s.robot.limits.max_alpha; }, "rad/s^2", "|dw/dt| limit of the drive, after the velocity saturation; 0 = none, >= 0"),
+    key("robot.actuator_tau_s", [](auto& s) -> auto& { return s.robot.limits.tau; }, "s", "time constant of the drive's first-order lag, after the acceleration limit (exact discretisation); 0 = none, >= 0"),
 
     key("camera.focal_mm", [](auto& s) -> auto& { return s.camera.focal_mm; }, "mm", "true focal length; alpha_x = focal_mm / pixel_mm"),
     key("camera.pixel_mm", [](auto& s) -> auto& { return s.camera.pixel_mm; }, "mm", "true pixel size (square pixels)"),
@@ -273,6 +284,10 @@ std::vector<KeyDef> keyTable() {
     key("controller.depth_M_mps", [](auto& s) -> auto& { return s.controller.smc.Mz; }, "m/s", "step-2 translational gain M_z, > 0"),
     key("controller.depth_boundary_layer_m", [](auto& s) -> auto& { return s.controller.smc.depth_boundary_layer; }, "m", "step 2's boundary layer delta_z, as a depth error (at the believed d): Phi_z = |b_z| delta_z, > 0"),
     key("controller.depth_min_bearing_rad", [](auto& s) -> auto& { return s.controller.smc.depth_min_bearing; }, "rad", "depth unobservable (step 2 not started) when |atan(e_tx(0)/alpha_x)| is below this, in (0, pi/2)"),
+    key("controller.switching", [](auto& s) -> auto& { return s.controller.smc.switching; }, "-", "function replacing sign() in (12), (15) and the terminal phase: " + choices<Switching>() + " (sign: the paper's laws; README, The method)"),
+    key("controller.layer_margin", [](auto& s) -> auto& { return s.controller.smc.layer_margin; }, "1", "saturation, super_twisting: mismatch of the loop gain (true / believed) the boundary layers are sized for, >= 1"),
+    key("controller.sta_L_pxps2", [](auto& s) -> auto& { return s.controller.smc.sta_L; }, "px/s^2", "super_twisting: bound L on the derivative of each channel's disturbance; lambda = 1.5 sqrt(L), W = 1.1 L, > 0"),
+    key("controller.arrival_distance_m", [](auto& s) -> auto& { return s.controller.smc.arrival_distance; }, "m", "saturation, super_twisting: the terminal phase starts when the distance scheduled along the references (README, The method) falls below this, > 0"),
     key("controller.fov_aware", [](auto& s) -> auto& { return s.controller.smc.fov_aware; }, "-", "keep the scene in view: FOV-aware references and the FOV guard bound |e_cx| by camera.image_size_px[0] / 2 - fov_margin_px and the target's axis point by camera.image_size_px[0] / 2 - fov_axis_margin_px (README, Keeping the scene in view); false: the paper's references (18)"),
     key("controller.fov_margin_px", [](auto& s) -> auto& { return s.controller.smc.fov_margin; }, "px", "margin of the bound on |e_cx| from the image border, in [0, camera.image_size_px[0] / 2)"),
     key("controller.fov_ratio", [](auto& s) -> auto& { return s.controller.smc.fov_ratio; }, "1", "FOV-aware references: |e^d_cx| ~ fov_ratio |e^d_tx| below the cap, > 0"),

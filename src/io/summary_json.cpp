@@ -31,6 +31,14 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   j["max_abs_w_radps"] = s.max_abs_w_radps;
   j["max_abs_v_cmd_mps"] = s.max_abs_v_cmd_mps;
   j["max_abs_w_cmd_radps"] = s.max_abs_w_cmd_radps;
+  j["reversals_v"] = s.applied_chattering.v.reversals;
+  j["reversals_w"] = s.applied_chattering.w.reversals;
+  j["total_variation_v_mps"] = s.applied_chattering.v.total_variation;
+  j["total_variation_w_radps"] = s.applied_chattering.w.total_variation;
+  j["reversals_v_cmd"] = s.commanded_chattering.v.reversals;
+  j["reversals_w_cmd"] = s.commanded_chattering.w.reversals;
+  j["total_variation_v_cmd_mps"] = s.commanded_chattering.v.total_variation;
+  j["total_variation_w_cmd_radps"] = s.commanded_chattering.w.total_variation;
   j["bounded_law_fraction"] = s.bounded_law_fraction;
   j["law_switches"] = s.law_switches;
   j["hold_steps"] = s.hold_steps;

@@ -22,6 +22,9 @@ Twist ActuatorLimits::apply(const Twist& u) const { return {clip(u.v, max_v), cl
 void ActuatorLimits::validate() const {
   common::requirePositive(max_v, "ActuatorLimits::max_v");
   common::requirePositive(max_w, "ActuatorLimits::max_w");
+  common::requireNonNegative(max_a, "ActuatorLimits::max_a");
+  common::requireNonNegative(max_alpha, "ActuatorLimits::max_alpha");
+  common::requireNonNegative(tau, "ActuatorLimits::tau");
 }
 
 }  // namespace robot

@@ -13,21 +13,41 @@
 namespace episervo {
 namespace sim {
 
+double measurementPeriod(const Scenario& sc) {
+  const double dt = sc.sim.dt_s;
+  const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
+  if (!framed) return dt;
+  // Frame j is due at j / rate (+- jitter J) and taken at the first control period at or after
+  // it: consecutive frames are at most ceil((1/rate + 2J) / dt) periods apart.
+  const double interval = 1.0 / sc.camera.rate_hz + 2.0 * sc.faults.period_jitter_s;
+  return dt * std::max(1.0, std::ceil(interval / dt - 1e-9));
+}
+
 control::EpipolarSmcParams taskParameters(const Scenario& sc) {
   control::EpipolarSmcParams p = sc.controller.smc;
   p.alpha_x = sc.believedAlphaX();
   // The boundary layers keep the discrete loop gain at most 1 per measurement update: with
-  // measurements in camera frames (estimated epipoles, or frame faults) a new one arrives every camera
-  // period, and the command computed from it is held that long (at 30 Hz and dt = 10 ms, a terminal
-  // layer sized for dt gave a loop gain of 3.3 per frame: a +-0.5 deg limit cycle of the heading).
-  const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
-  p.control_period = framed ? std::max(sc.sim.dt_s, 1.0 / sc.camera.rate_hz) : sc.sim.dt_s;
+  // measurements in camera frames (estimated epipoles, or frame faults) a new one arrives every
+  // measurement period, and the command computed from it is held that long (at 30 Hz and dt = 10 ms,
+  // a terminal layer sized for dt gave a loop gain of 3.3 per frame: a +-0.5 deg limit cycle of the heading).
+  p.control_period = sc.sim.dt_s;
+  p.measurement_period = measurementPeriod(sc);
+  p.actuator_lag = sc.robot.limits.tau;
+  p.max_w_rate = sc.robot.limits.max_alpha;
   p.fov_half_width = 0.5 * sc.camera.image_size_px[0];
   return p;
 }
 
-Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene) : scenario_(scenario) {
-  scenario_.validate();
+namespace {
+/// The scenario, validated before any member is built from it (ConfigError).
+const Scenario& validated(const Scenario& scenario) {
+  scenario.validate();
+  return scenario;
+}
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene)
+    : scenario_(validated(scenario)), actuator_(scenario_.robot.limits, scenario_.sim.dt_s) {
   controller_ = makeController(scenario_);
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
@@ -50,12 +70,13 @@ Simulation::~Simulation() = default;
 
 bool Simulation::measure(long k) {
   frame_faults_ = 0;
+  const double t = static_cast<double>(k) * scenario_.sim.dt_s;
   if (!framed()) {
     source_->measure(pose_, measurement_, estimate_, nullptr);
+    measurement_.time_s = t;
     return true;
   }
   // Frame j is due at t_j = j / rate (+ jitter); it is taken at the first control period k dt >= t_j.
-  const double t = static_cast<double>(k) * scenario_.sim.dt_s;
   if (t + 1e-9 < faults_->dueTime(next_frame_)) {
     estimate_.frame = false;
     return false;
@@ -77,6 +98,7 @@ bool Simulation::measure(long k) {
   if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
   // One component NaN, the valid flag untouched: the controller itself must refuse to act on it.
   if (f.nan) measurement_.e.ecx = std::numeric_limits<double>::quiet_NaN();
+  if (!f.frozen) measurement_.time_s = t;  // the frame's time (a frozen frame repeats an older one)
   return true;
 }
 
@@ -106,7 +128,9 @@ bool Simulation::step(StepRecord& r) {
   r.st = state.st;
   r.psi = state.angles.psi;
   r.phi_minus_psi = state.angles.phi_minus_psi;
-  r.applied = scenario_.robot.limits.apply(r.commanded);
+  const robot::ActuatorStep drive = actuator_.step(r.commanded);
+  r.drive = drive.drive;
+  r.applied = drive.applied;
   r.law = state.law;
   r.estimate = estimate_;
   if (k_ == 0) r.estimate.frame = framed();

@@ -59,7 +59,7 @@ void expectWithinLimits(const Outcome& o, const sim::Scenario& sc, const std::st
 
 struct Pose {
   double x, z, phi_deg;
-  bool leaves_depth;  // step 1 alone leaves more than 1 m of depth
+  bool leaves_depth;  // step 1 alone leaves more than 0.5 m of depth
 };
 std::string poseName(const ::testing::TestParamInfo<Pose>& info) {
   auto n = [](double v) { return (v < 0 ? "m" : "p") + std::to_string(static_cast<int>(std::lround(std::fabs(v)))); };
@@ -98,8 +98,11 @@ TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
   }
   // Step 2 never makes the depth error worse, and corrects it where step 1 left a real one.
   EXPECT_LE(std::fabs(f.z), std::fabs(b.summary.final_pose.z) + 1e-9);
+  // (A precondition, not a bound: step 1 must leave a real depth error for step 2 to correct.
+  // The default switching (saturation) leaves 1.6 m at (-2, -25, -5 deg) and 0.89 m at
+  // (8, -15, -25 deg); the paper's sign law 2.8 m and more than 1 m.)
   if (p.leaves_depth) {
-    EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.0) << "step 1 alone";
+    EXPECT_GT(std::fabs(b.summary.final_pose.z), 0.5) << "step 1 alone";
   }
   std::printf("(%g, %g, %g deg): final z without step 2 %.4f m, with %.4f m (step 2 from t = %.2f s)\n", p.x, p.z,
               p.phi_deg, b.summary.final_pose.z, f.z, t2);
@@ -108,7 +111,9 @@ TEST_P(DepthAnalytic, EndsAtTheTargetWithoutPassingIt) {
 INSTANTIATE_TEST_SUITE_P(Fig2AndOthers, DepthAnalytic,
                          ::testing::Values(Pose{-3, -8, -30, false}, Pose{-4, -14, 0, false}, Pose{7, -18, 9, false},
                                            Pose{-7, -20, -12, false}, Pose{5, -10, 20, false},
-                                           Pose{-2, -25, -5, true}, Pose{8, -15, -25, true},
+                                           // (8, -15, -25): with saturation and the FOV-aware references
+                                           // (both defaults) step 1 alone ends at z = -0.0003 m.
+                                           Pose{-2, -25, -5, true}, Pose{8, -15, -25, false},
                                            Pose{3, -6, 10, false}),
                          poseName);
 
@@ -117,8 +122,12 @@ TEST(DepthAnalyticShortT, CorrectsTheDepthStepOneLeaves) {
   sim::Scenario with = analytic(8, -15, -25, true), without = analytic(8, -15, -25, false);
   with.controller.smc.T = without.controller.smc.T = 30.0;
   with.sim.duration_s = without.sim.duration_s = 60.0;
+  // The paper's references (18): the FOV-aware ones of a scenario's default turn earlier and leave
+  // only 0.2 m at T = 30 s from this start, not the depth error this test needs step 1 to leave.
+  with.controller.smc.fov_aware = without.controller.smc.fov_aware = false;
   const Outcome a = runScenario(with), b = runScenario(without);
-  EXPECT_GT(std::fabs(b.summary.final_pose.z), 3.0);
+  // Precondition: step 1 leaves a real depth error (saturation 2.08 m, sign 3.25 m).
+  EXPECT_GT(std::fabs(b.summary.final_pose.z), 1.5);
   // What is left is the lateral error of step 1 seen along the bearing from C0: |x| |z0 / x0|.
   EXPECT_LE(std::fabs(a.summary.final_pose.z), std::fabs(a.summary.final_pose.x) * 15.0 / 8.0 + 0.01);
   EXPECT_LE(a.max_z, 0.01);

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <algorithm>
 /// \file epipolar_smc_params.h
 /// \brief The parameters of the commuted sliding-mode servo (control/epipolar_smc_task.h), with
 ///        their defaults (the paper's, Section VI) and validate() (epipolar_smc_params.cpp).
@@ -22,7 +24,20 @@ struct EpipolarSmcParams : DecouplingGains {
   double N = 0.4;                     ///< (15) [rad/s], > 0
   double singular_amplitude = 100.0;  ///< |e^d_cx(0)| for a singular start [px], >= 0
   double boundary_layer = 2.0;        ///< Phi_0, boundary-layer width of the terminal phase [px], >= 0
-  double control_period = 0.01;       ///< Delta t [s], > 0: the period of the measurement updates (the control period, or the camera period when they come in frames), which the boundary layers are sized for
+  double control_period = 0.01;       ///< Delta t [s], > 0
+  /// Interval at which the measurement changes [s]: the control period with analytic epipoles, the
+  /// camera's frame interval (rounded up to control periods) otherwise; 0 means control_period.
+  /// The smooth switching functions size their layers on max(control_period, measurement_period).
+  double measurement_period = 0.0;
+  Switching switching = Switching::Saturation;  ///< function replacing sign() (laws.h); Sign = the paper's laws
+  double layer_margin = 2.0;  ///< m: parameter mismatch (true / believed loop gain) the layers tolerate, >= 1
+  double sta_L = 1.0;         ///< super-twisting: bound L on the disturbance's derivative [px/s^2], > 0
+  /// Smooth modes: the terminal phase starts once the scheduled distance falls below this [m], > 0.
+  double arrival_distance = 0.01;
+  /// The drive the smooth layers are sized for (robot/actuator.h): first-order lag tau [s] and
+  /// angular acceleration limit [rad/s^2], each >= 0, 0 = none.
+  double actuator_lag = 0.0;
+  double max_w_rate = 0.0;
   bool depth_correction = false;      ///< enable step 2 (depth from the third view)
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
@@ -43,6 +58,9 @@ struct EpipolarSmcParams : DecouplingGains {
   double fov_switch_bearing = 36.0 * M_PI / 180.0;   ///< beta_sw: the reverse ends at this bearing [rad], < beta_rev
   /// The bound on |e_cx| [px]: fov_half_width - fov_margin.
   double ecxMax() const { return fov_half_width - fov_margin; }
+  /// The interval between measurement updates [s]: max(control_period, measurement_period). The
+  /// paper's (Sign) terminal and depth layers are sized on it.
+  double updatePeriod() const { return std::max(control_period, measurement_period); }
   /// Throws ConfigError (a std::invalid_argument, common/config_error.h) naming the first bad member.
   /// The margins are checked against fov_half_width by the task (validateFieldOfView()), since a scenario
   /// derives the half width from its camera (it checks the margins against the image itself).

@@ -56,6 +56,8 @@
 /// axis (|atan(e_tx(0)/alpha)| < depth_min_bearing) the third view carries no depth information:
 /// step 2 never starts (Step::DepthUnobservable) and step 1's terminal behaviour is kept.
 
+#include <limits>
+
 #include <visp3/core/vpColVector.h>
 
 #include "episervo/control/depth_correction.h"
@@ -106,8 +108,18 @@ public:
   Law getLaw() const { return law_; }
   /// The last command [v (m/s), w (rad/s)] (what computeControlLaw() returned).
   const vpColVector& getCommand() const { return u_; }
-  /// Boundary-layer width used in the terminal phase [px].
+  /// Boundary-layer width used in the terminal phase [px] (at cos^2(phi - psi) = 1): sign,
+  /// max(Phi_0, alpha_e N dt); smooth modes, max(Phi_0, m alpha_e N T) with T = samplingPeriod().
   double terminalBoundaryLayer() const;
+  /// Period T the smooth layers are sized on [s]: max(control_period, measurement_period) + 4 tau
+  /// (laws.h loopPeriod).
+  double samplingPeriod() const;
+  /// The rotation layers' period [s]: samplingPeriod() + N / max_w_rate (with a rate limit).
+  double rotationPeriod() const;
+  /// Distance the smooth modes use in (9), in the layers and for the arrival [m]: d_e scheduled along
+  /// the references (laws.h scheduledDepth) at the progress g = max(g(t), e_tx / e^d_tx(0)) (the
+  /// slower of the time t [s] and the measured e_tx [px], if finite); d_e itself with Switching::Sign.
+  double scheduledDistance(double t, double etx = std::numeric_limits<double>::quiet_NaN()) const;
   /// True if the FOV guard changed the last command (fov_aware only).
   bool fovGuardActive() const { return fov_guard_; }
 
@@ -137,6 +149,16 @@ private:
   bool initialized_ = false;
   bool arrived_ = false;
   bool stopped_ = false;
+  // Smooth switching (Switching::Saturation, Switching::SuperTwisting).
+  /// (14) with the switching function in force; \p d the distance used in (9).
+  robot::Twist decouplingStep(const LawInputs& in, double d);
+  /// (15) with the switching function in force.
+  robot::Twist boundedStep(const LawInputs& in, double d);
+  /// The switching terms sigma_c, sigma_t of (14) for the smooth modes (advances the super-twisting state).
+  void smoothSigmas(const LawInputs& in, double& sigma_c, double& sigma_t);
+  /// Terminal rotation on the error e (e_cx - e_tx, or alpha tan(phi) rotation-only) [px].
+  robot::Twist terminalStep(double e);
+  SuperTwisting sta_c_, sta_t_, sta_term_;
   bool fov_guard_ = false;
   /// The FOV guard: with |e_cx| >= ecx_max, removes the parts of u that move e_cx outwards by (8);
   /// the same for the target's axis point (angle a - beta/2).

@@ -55,6 +55,11 @@ struct EpipoleMeasurement {
   /// The relative pose: of the estimate (estimated source, when the estimate was accepted), or
   /// the true one (analytic source).
   RelativePose pose;
+  /// Time the measurement was taken [s] (the camera frame's); negative: unknown, taken as the
+  /// current time. The smooth switching modes evaluate the references at this time, so that a
+  /// measurement held between frames gives a command held between frames (sampled-data control at
+  /// the camera rate) instead of a sawtooth driven by the references' motion.
+  double time_s = -1.0;
 };
 
 }  // namespace control

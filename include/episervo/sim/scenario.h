@@ -32,7 +32,9 @@ struct RobotConfig {
   /// initial pose (x [m], z [m], phi [rad]); YAML `robot.initial_pose: [x_m, z_m, phi_deg]`;
   /// z < 0 (behind the target), |phi| < 90 deg.
   geometry::Pose2 initial_pose{-3.0, -8.0, -30.0 * common::kDegToRad};
-  robot::ActuatorLimits limits;  ///< `robot.max_v_mps`, `robot.max_w_radps`
+  /// `robot.max_v_mps`, `robot.max_w_radps`, and the drive's `robot.max_a_mps2`,
+  /// `robot.max_alpha_radps2`, `robot.actuator_tau_s` (robot/actuator.h; 0 = off)
+  robot::ActuatorLimits limits;
   void validate() const;
 };
 

@@ -4,9 +4,10 @@
 ///
 /// Per control period k (t = k dt): take the camera frame due (if any) from the measurement
 /// source at the true pose (sim/measurement_source.h), let the controller compute (v, w)
-/// (control/controller.h, the one `controller.type` names: sim/controllers.h), clip them to
-/// the actuator limits, record the step, integrate (4) exactly over dt. No file I/O, no
-/// clock: observers receive each StepRecord and the caller writes what it wants.
+/// (control/controller.h, the one `controller.type` names: sim/controllers.h), pass them
+/// through the drive (robot/actuator.h: velocity saturation, acceleration limit, lag), record
+/// the step, integrate (4) over dt with the drive's output. No file I/O, no clock: observers
+/// receive each StepRecord and the caller writes what it wants.
 ///
 /// Epipole source (`epipoles.source`):
 ///  - analytic: eq. (5) at the true pose with the true alpha_x, and the pose's branch, every period;
@@ -30,6 +31,7 @@
 
 #include "episervo/control/controller.h"
 #include "episervo/control/epipolar_smc_params.h"
+#include "episervo/robot/actuator.h"
 #include "episervo/sim/faults.h"
 #include "episervo/sim/measurement_source.h"
 #include "episervo/sim/run_summary.h"
@@ -45,6 +47,11 @@ class LandmarkVisibility;
 /// The task's parameters in a scenario: controller.smc, with the two values it derives rather
 /// than holds, alpha_x = Scenario::believedAlphaX() and control_period = sim.dt_s (here only).
 control::EpipolarSmcParams taskParameters(const Scenario& scenario);
+
+/// Longest interval between two measurements [s]: sim.dt_s with analytic epipoles; with camera
+/// frames (estimated source, or analytic with a frame fault), ceil((1/camera.rate_hz + 2 J)/dt) dt,
+/// J = faults.period_jitter_s (a frame is taken at the first control period at or after it is due).
+double measurementPeriod(const Scenario& scenario);
 
 class Simulation {
 public:
@@ -87,6 +94,7 @@ private:
 
   Scenario scenario_;
   std::unique_ptr<control::Controller> controller_;
+  robot::Actuator actuator_;
   geometry::Pose2 pose_;
   long k_ = 0;
   long steps_ = 0;

@@ -49,6 +49,9 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.robot.initial_pose.phi, b.robot.initial_pose.phi);
   EXPECT_EQ(a.robot.limits.max_v, b.robot.limits.max_v);
   EXPECT_EQ(a.robot.limits.max_w, b.robot.limits.max_w);
+  EXPECT_EQ(a.robot.limits.max_a, b.robot.limits.max_a);
+  EXPECT_EQ(a.robot.limits.max_alpha, b.robot.limits.max_alpha);
+  EXPECT_EQ(a.robot.limits.tau, b.robot.limits.tau);
   EXPECT_EQ(a.camera.focal_mm, b.camera.focal_mm);
   EXPECT_EQ(a.camera.pixel_mm, b.camera.pixel_mm);
   EXPECT_EQ(a.camera.image_size_px, b.camera.image_size_px);
@@ -76,6 +79,10 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.smc.Mz, b.controller.smc.Mz);
   EXPECT_EQ(a.controller.smc.depth_boundary_layer, b.controller.smc.depth_boundary_layer);
   EXPECT_EQ(a.controller.smc.depth_min_bearing, b.controller.smc.depth_min_bearing);
+  EXPECT_EQ(a.controller.smc.switching, b.controller.smc.switching);
+  EXPECT_EQ(a.controller.smc.layer_margin, b.controller.smc.layer_margin);
+  EXPECT_EQ(a.controller.smc.sta_L, b.controller.smc.sta_L);
+  EXPECT_EQ(a.controller.smc.arrival_distance, b.controller.smc.arrival_distance);
   EXPECT_EQ(a.controller.smc.fov_aware, b.controller.smc.fov_aware);
   EXPECT_EQ(a.controller.smc.fov_margin, b.controller.smc.fov_margin);
   EXPECT_EQ(a.controller.smc.fov_ratio, b.controller.smc.fov_ratio);
@@ -366,8 +373,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 3 + camera 6 + epipoles 15 + controller 27 (3 of them pbvs) + sim 8 + output 5 + faults 11
-  EXPECT_EQ(docs.size(), 77u);
+  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 31 (3 of them pbvs) + sim 8 + output 5 + faults 11
+  EXPECT_EQ(docs.size(), 84u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
@@ -380,7 +387,8 @@ TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
                            "epipoles.estimator", "controller.focal_mm", "controller.d_m", "controller.T_s",
                            "controller.Th_rad", "controller.kc", "controller.kt", "controller.kc_sm",
                            "controller.kt_sm", "controller.M", "controller.N", "sim.dt_s", "sim.duration_s",
-                           "sim.seed", "output.images"}) {
+                           "sim.seed", "output.images", "controller.switching", "robot.max_a_mps2",
+                           "robot.max_alpha_radps2", "robot.actuator_tau_s"}) {
     EXPECT_EQ(names.count(name), 1u) << name;
   }
 }
@@ -394,6 +402,11 @@ TEST(KeyDocs, DefaultsMatchThePaper) {
   EXPECT_EQ(defaults["controller.Th_rad"], "0.03");
   EXPECT_EQ(defaults["epipoles.source"], "analytic");
   EXPECT_EQ(defaults["output.images"], "off");
+  // Issue 13: the chattering-free default; the drive's limits off (the paper's runs unchanged).
+  EXPECT_EQ(defaults["controller.switching"], "saturation");
+  EXPECT_EQ(defaults["robot.max_a_mps2"], "0");
+  EXPECT_EQ(defaults["robot.max_alpha_radps2"], "0");
+  EXPECT_EQ(defaults["robot.actuator_tau_s"], "0");
 }
 
 TEST(KeyDocs, EachDocumentedDefaultIsAcceptedByItsKey) {
