@@ -1,11 +1,12 @@
 # ctest label of every test in this directory and below (ctest -L unit; src/scripts/ci-sanitize.sh).
-# tests/unit: the library's unit tests (core, vision, io, alloc)
+# tests/unit: the library's unit tests, one folder per layer of src/ (common, geometry, robot, control,
+# vision, sim, io) plus alloc (the allocation counts of whole runs, across layers).
 set_property(DIRECTORY PROPERTY LABELS unit)
 
 episervo_add_gtest(episervo_core_tests
-  SOURCES test_geometry.cpp test_unicycle.cpp test_control.cpp test_smooth.cpp test_actuator.cpp test_depth_correction.cpp
-          test_pbvs.cpp sim/test_faults.cpp sim/test_resection_handover.cpp
-          test_fov.cpp
+  SOURCES common/test_random.cpp geometry/test_geometry.cpp robot/test_unicycle.cpp robot/test_actuator.cpp
+          control/test_control.cpp control/test_smooth.cpp control/test_depth_correction.cpp control/test_pbvs.cpp
+          control/test_fov.cpp sim/test_faults.cpp sim/test_resection_handover.cpp
   LIBS episervo_core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)
   add_subdirectory(vision)

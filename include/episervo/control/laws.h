@@ -70,7 +70,7 @@ const char* toString(Switching switching);
 /// gain K through a lag tau, s (1 + tau s) + K = 0, is critically damped at K tau = 1/4, and with
 /// gains K <= 1 / (m T) the true gain rho K <= 1 / T stays below 1 / (4 tau); a command of the form
 /// u = -K' e with |u| <= u_max changes at most at rho K' u_max, below rate_max when the period is at
-/// least u_max / rate_max. The terms are added (conservative; tests/unit/test_control.cpp simulates it).
+/// least u_max / rate_max. The terms are added (conservative; tests/unit/control/test_control.cpp simulates it).
 double loopPeriod(double dt, double measurement_period, double tau, double u_max, double rate_max);
 
 /// Channel of (14) closed through the decoupling, ds/dt = -k s - k_sm sat(s / Phi): sampled over T

@@ -1,8 +1,10 @@
-# Vision unit tests: random generator, camera and projection, epipole estimator, shipped scenes.
+# Vision unit tests: camera and projection, epipole estimators, shipped scenes; and sim/visibility
+# (../sim/test_visibility.cpp), which uses this folder's scene fixtures.
 episervo_add_gtest(episervo_vision_tests
-  SOURCES test_random.cpp test_camera.cpp test_epipole_estimator.cpp test_scene_visibility.cpp test_visibility.cpp
+  SOURCES test_camera.cpp test_epipole_estimator.cpp test_scene_visibility.cpp ../sim/test_visibility.cpp
           test_planar_fundamental.cpp test_planar_estimator.cpp test_planar_reconstruction.cpp
   LIBS episervo_core)
+target_include_directories(episervo_vision_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The fast decisions against the OpenCV reference on recorded frames of shipped scenarios.
 episervo_add_gtest(episervo_decisions_tests
   SOURCES test_decisions_agreement.cpp
