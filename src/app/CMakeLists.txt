@@ -9,8 +9,9 @@ target_sources(episervo_app PRIVATE
   reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp reproduce_index.cpp
   keys_command.cpp plot_command.cpp
   plots.cpp gnuplot.cpp
-  run_images.cpp video_file.cpp run_page.cpp)
+  run_images_open.cpp run_page.cpp)
 target_compile_definitions(episervo_app PRIVATE
+  EPISERVO_MEDIA_MODULE_DIR="${PROJECT_BINARY_DIR}"
   EPISERVO_PLOT_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/src/scripts"
   EPISERVO_REPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -30,3 +31,17 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/run_page.html EPISERVO_RUN_PAGE_HTML)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS run_page.html)
 configure_file(run_page_template.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run_page_template.h @ONLY)
 target_include_directories(episervo_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The media module, libepiservo_media.so next to build/episervo: the run images, composites and video
+# (run_images.cpp, video_file.cpp) with the render layer, OSMesa, ViSP's io and OpenCV's imgcodecs and
+# videoio. openRunImageWriter() (run_images_open.cpp) loads it with dlopen when a run has images on, so
+# a run without images does not load those ~220 shared libraries (README, "Performance": start-up).
+# Only its entry point is exported; the copies of the layers it links are hidden (--exclude-libs).
+add_library(episervo_media MODULE run_images.cpp video_file.cpp)
+target_link_libraries(episervo_media PRIVATE episervo_app episervo_render visp_io opencv_core opencv_imgproc
+                                             opencv_videoio episervo_warnings)
+set_target_properties(episervo_media PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(episervo_media PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)

@@ -49,7 +49,7 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4, index.html
   std::unique_ptr<RunPage> page;
   if (products.images && scenario.output.images != sim::OutputConfig::Images::Off) {
-    images = std::make_unique<RunImageWriter>(scenario, scene, dir.tempPath(), scenario.scene, warnings);
+    images = openRunImageWriter(scenario, scene, dir.tempPath(), scenario.scene, warnings);
     page = std::make_unique<RunPage>(scenario, simulation.stepCount());
   }
   io::LogWriter log(dir.file("log.csv"));

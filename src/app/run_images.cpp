@@ -32,48 +32,7 @@ namespace app {
 namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------------------------------------
-// ImageSchedule
-
-ImageSchedule::ImageSchedule(const sim::Scenario& s) : mode_(s.output.images) {
-  switch (mode_) {
-    case sim::OutputConfig::Images::Off:
-      break;
-    case sim::OutputConfig::Images::EveryN:
-      every_n_ = std::max(1, s.output.images_every_n);
-      rate_hz_ = 1.0 / (static_cast<double>(every_n_) * s.sim.dt_s);
-      break;
-    case sim::OutputConfig::Images::CameraRate:
-      period_s_ = 1.0 / s.camera.rate_hz;
-      // Several camera frames due within one control period give one output frame.
-      rate_hz_ = std::min(s.camera.rate_hz, 1.0 / s.sim.dt_s);
-      break;
-  }
-}
-
-bool ImageSchedule::due(long step, double t) {
-  switch (mode_) {
-    case sim::OutputConfig::Images::Off:
-      return false;
-    case sim::OutputConfig::Images::EveryN:
-      return step % every_n_ == 0;
-    case sim::OutputConfig::Images::CameraRate:
-      // As Simulation::measure(): frame j is due at t_j = j / rate and taken at the first
-      // control period k dt >= t_j (same 1e-9 s tolerance).
-      if (t + 1e-9 < static_cast<double>(next_frame_) * period_s_) return false;
-      while (static_cast<double>(next_frame_) * period_s_ <= t + 1e-9) ++next_frame_;
-      return true;
-  }
-  return false;
-}
-
-double ImageSchedule::videoFrameRate() const { return std::clamp(rate_hz_, 1.0, 30.0); }
-
-const char* imageExtension(sim::OutputConfig::ImageFormat format) {
-  return format == sim::OutputConfig::ImageFormat::Jpg ? "jpg" : "png";
-}
-
-// ---------------------------------------------------------------------------------------------
-// RunImageWriter
+// RenderedRunImages: the media module's RunImageWriter
 
 namespace {
 
@@ -163,7 +122,28 @@ struct AnnotationStyleView {
   vpColor target, current, match, epipole, map_target, map_robot, map_path;
 };
 
-struct RunImageWriter::Impl {
+/// The writer: an OsmesaRenderer, a FrameComposer, the image files and the video.
+class RenderedRunImages final : public RunImageWriter {
+ public:
+  RenderedRunImages(const sim::Scenario& scenario, const vision::Scene& scene, const std::string& run_dir,
+                    const std::string& scene_file, std::ostream& warnings);
+  ~RenderedRunImages() override;
+  void record(const sim::StepRecord& record, const vision::Correspondences* used) override;
+  void finish() override;
+  long frames() const override;
+  bool videoWritten() const override;
+  std::string videoFourcc() const override;
+  double videoFrameRate() const override;
+  const std::vector<double>& frameTimes() const override;
+  unsigned int compositeWidth() const override;
+  unsigned int compositeHeight() const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct RenderedRunImages::Impl {
   Impl(const sim::Scenario& s, const vision::Scene& sc, const std::string& dir, std::ostream& w)
       : scenario(s),
         scene(sc),
@@ -211,7 +191,7 @@ struct RunImageWriter::Impl {
   void printDiskEstimate(const fs::path& cam, const fs::path& composite_file);
 };
 
-void RunImageWriter::Impl::printDiskEstimate(const fs::path& cam, const fs::path& composite_file) {
+void RenderedRunImages::Impl::printDiskEstimate(const fs::path& cam, const fs::path& composite_file) {
   std::error_code ec;
   const double per_frame =
       static_cast<double>(fs::file_size(cam, ec)) + static_cast<double>(fs::file_size(composite_file, ec));
@@ -229,7 +209,7 @@ void RunImageWriter::Impl::printDiskEstimate(const fs::path& cam, const fs::path
   warnings << text;
 }
 
-void RunImageWriter::Impl::drawTexts(const sim::StepRecord& r, bool estimated) {
+void RenderedRunImages::Impl::drawTexts(const sim::StepRecord& r, bool estimated) {
   const AnnotationStyleView st{composer.style()};
   const double W = view.getWidth();
   const double line_h = st.font_px + 6.0;
@@ -252,7 +232,7 @@ void RunImageWriter::Impl::drawTexts(const sim::StepRecord& r, bool estimated) {
   drawMapLegend();
 }
 
-void RunImageWriter::Impl::drawViewLegend() {
+void RenderedRunImages::Impl::drawViewLegend() {
   const AnnotationStyleView st{composer.style()};
   const double W = view.getWidth(), H = view.getHeight();
   {
@@ -282,7 +262,7 @@ void RunImageWriter::Impl::drawViewLegend() {
   }
 }
 
-void RunImageWriter::Impl::drawMapLegend() {
+void RenderedRunImages::Impl::drawMapLegend() {
   const AnnotationStyleView st{composer.style()};
   const double W = view.getWidth(), H = view.getHeight();
   const double M = frame.getWidth() - W;
@@ -318,7 +298,7 @@ void RunImageWriter::Impl::drawMapLegend() {
   }
 }
 
-void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Correspondences* used) {
+void RenderedRunImages::Impl::writeFrame(const sim::StepRecord& r, const vision::Correspondences* used) {
   renderer->render(r.pose, view);
 
   // Points: what the estimator used, or the scene's landmarks projected now and at the target.
@@ -369,8 +349,8 @@ void RunImageWriter::Impl::writeFrame(const sim::StepRecord& r, const vision::Co
   ++frames;
 }
 
-RunImageWriter::RunImageWriter(const sim::Scenario& scenario, const vision::Scene& scene, const std::string& run_dir,
-                               const std::string& scene_file, std::ostream& warnings)
+RenderedRunImages::RenderedRunImages(const sim::Scenario& scenario, const vision::Scene& scene,
+                                     const std::string& run_dir, const std::string& scene_file, std::ostream& warnings)
     : impl_(std::make_unique<Impl>(scenario, scene, run_dir, warnings)) {
   Impl& d = *impl_;
   const unsigned int W = static_cast<unsigned int>(scenario.camera.image_size_px[0]);
@@ -394,9 +374,9 @@ RunImageWriter::RunImageWriter(const sim::Scenario& scenario, const vision::Scen
              (fs::path(d.images_dir) / ("target." + std::string(d.ext))).string());
 }
 
-RunImageWriter::~RunImageWriter() = default;
+RenderedRunImages::~RenderedRunImages() = default;
 
-void RunImageWriter::record(const sim::StepRecord& r, const vision::Correspondences* used) {
+void RenderedRunImages::record(const sim::StepRecord& r, const vision::Correspondences* used) {
   Impl& d = *impl_;
   if (d.finished) throw std::logic_error("RunImageWriter::record after finish()");
   // The path, thinned to 1 cm steps (a polyline of every control period would be redrawn per frame).
@@ -406,26 +386,32 @@ void RunImageWriter::record(const sim::StepRecord& r, const vision::Corresponden
   if (d.schedule.due(r.step, r.t)) d.writeFrame(r, used);
 }
 
-void RunImageWriter::finish() {
+void RenderedRunImages::finish() {
   Impl& d = *impl_;
   if (d.finished) return;
   d.finished = true;
   if (d.video) d.video->close();
 }
 
-long RunImageWriter::frames() const { return impl_->frames; }
-bool RunImageWriter::videoWritten() const { return impl_->video && impl_->video->frames() > 0; }
-std::string RunImageWriter::videoFourcc() const { return impl_->video ? impl_->video->fourcc() : std::string(); }
-double RunImageWriter::videoFrameRate() const { return impl_->schedule.videoFrameRate(); }
-const std::vector<double>& RunImageWriter::frameTimes() const { return impl_->frame_times_s; }
-unsigned int RunImageWriter::compositeWidth() const {
+long RenderedRunImages::frames() const { return impl_->frames; }
+bool RenderedRunImages::videoWritten() const { return impl_->video && impl_->video->frames() > 0; }
+std::string RenderedRunImages::videoFourcc() const { return impl_->video ? impl_->video->fourcc() : std::string(); }
+double RenderedRunImages::videoFrameRate() const { return impl_->schedule.videoFrameRate(); }
+const std::vector<double>& RenderedRunImages::frameTimes() const { return impl_->frame_times_s; }
+unsigned int RenderedRunImages::compositeWidth() const {
   const unsigned int h = static_cast<unsigned int>(impl_->scenario.camera.image_size_px[1]);
   const unsigned int map = impl_->composer.style().map_width_px == 0 ? h : impl_->composer.style().map_width_px;
   return static_cast<unsigned int>(impl_->scenario.camera.image_size_px[0]) + map;
 }
-unsigned int RunImageWriter::compositeHeight() const {
+unsigned int RenderedRunImages::compositeHeight() const {
   return static_cast<unsigned int>(impl_->scenario.camera.image_size_px[1]);
 }
 
 }  // namespace app
 }  // namespace episervo
+
+extern "C" __attribute__((visibility("default"))) episervo::app::RunImageWriter* episervo_media_open_run_images(
+    const episervo::sim::Scenario& scenario, const episervo::vision::Scene& scene, const std::string& run_dir,
+    const std::string& scene_file, std::ostream& warnings) {
+  return new episervo::app::RenderedRunImages(scenario, scene, run_dir, scene_file, warnings);
+}

@@ -267,3 +267,27 @@ TEST_F(Cli, EveryShippedScenarioRunsAndConverges) {
 }
 
 }  // namespace
+
+// Start-up (issue 16, README "Performance"): a run without images does not load the media module
+// nor the ~220 libraries it brings (OSMesa, ViSP's io, OpenCV's imgcodecs and videoio); a run with
+// images loads the module, and through it OSMesa and the video back-end. The dynamic loader's own
+// list of the objects it opens (LD_DEBUG=files: one "file=NAME [0];  needed by ..." or "dynamically
+// loaded by ..." line per object) is the evidence, not a timing.
+TEST_F(Cli, OnlyARunWithImagesLoadsTheMediaModuleAndItsLibraries) {
+  const std::string scenario = write("s.yaml", kGood);
+  const char* media[] = {"libepiservo_media.so", "libOSMesa.so", "libvisp_io.so", "libopencv_videoio.so",
+                         "libopencv_imgcodecs.so"};
+  const Result plain = runEpiservo("run " + scenario + " --out " + out() + " --no-progress", "LD_DEBUG=files");
+  ASSERT_EQ(plain.status, 0) << plain.output.substr(0, 2000);
+  ASSERT_NE(plain.output.find("file=libvisp_core.so"), std::string::npos) << "LD_DEBUG=files printed no list";
+  for (const char* lib : media) EXPECT_EQ(plain.output.find(std::string("file=") + lib), std::string::npos) << lib;
+
+  const Result images = runEpiservo("run " + scenario + " --out " + (dir_ / "images").string() +
+                                        " --no-progress --set output.images=every_n --set output.images_every_n=1000",
+                                    "LD_DEBUG=files");
+  ASSERT_EQ(images.status, 0) << images.output.substr(0, 2000);
+  EXPECT_TRUE(fs::exists(dir_ / "images" / "images" / "view_00000.png"));
+  for (const char* lib : media) {
+    EXPECT_NE(images.output.find(lib), std::string::npos) << lib << " not loaded by a run with images";
+  }
+}

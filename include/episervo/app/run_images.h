@@ -37,13 +37,18 @@
 /// (`mp4v`) with one warning; with neither, one warning and the PNGs are kept; the run still
 /// succeeds (VideoFile).
 ///
+/// The writer lives in a module loaded on demand, libepiservo_media.so (next to the episervo
+/// executable; src/app/CMakeLists.txt): rendering (OSMesa), image files (ViSP's io, OpenCV's
+/// imgcodecs) and the video (OpenCV's videoio) bring about 220 shared libraries, which a run
+/// without images does not load (README, "Performance": start-up).
+///
 /// Usage (what `episervo run` does):
 /// \code
-///   episervo::app::RunImageWriter images(scenario, scene, dir.tempPath(), scenario.scene, std::cerr);
+///   auto images = episervo::app::openRunImageWriter(scenario, scene, dir.tempPath(), scenario.scene, std::cerr);
 ///   simulation.run([&](const episervo::sim::StepRecord& r) {
-///     images.record(r, simulation.source().lastCorrespondences());
+///     images->record(r, simulation.source().lastCorrespondences());
 ///   });
-///   images.finish();
+///   images->finish();
 /// \endcode
 
 #include <memory>
@@ -87,21 +92,11 @@ class ImageSchedule {
 };
 
 /// Writes images/, the composites and video.mp4 of one run. Not copyable; one per run.
+/// An interface: openRunImageWriter() gives the implementation, which the media module holds.
 class RunImageWriter {
  public:
-  /// Builds the renderer (OSMesa context, textures) and the composer, creates
-  /// \p run_dir/images and writes images/target.png.
-  /// \param scenario    the run's configuration (camera, output, initial pose)
-  /// \param scene       the loaded scene, or a Scene with only the ground when none is set; copied
-  /// \param run_dir     directory of the run (e.g. AtomicOutputDir::tempPath())
-  /// \param scene_file  the scene file as `scene` names it, for error messages ("" if none)
-  /// \param warnings    where the one-line "no video codec" warning goes
-  /// \throws InputError (file \p scene_file, key such as `quads[3].texture.image`) if a texture
-  ///         image cannot be read; std::runtime_error if the directory, the OSMesa context or a
-  ///         PNG cannot be written.
-  RunImageWriter(const sim::Scenario& scenario, const vision::Scene& scene, const std::string& run_dir,
-                 const std::string& scene_file, std::ostream& warnings);
-  ~RunImageWriter();
+  RunImageWriter() = default;
+  virtual ~RunImageWriter() = default;
   RunImageWriter(const RunImageWriter&) = delete;
   RunImageWriter& operator=(const RunImageWriter&) = delete;
 
@@ -110,30 +105,54 @@ class RunImageWriter {
   /// \param used the correspondences the estimator used (Simulation::source().lastCorrespondences()),
   ///             or nullptr with analytic epipoles (the scene's landmarks are projected instead).
   /// \throws std::runtime_error if a PNG cannot be written.
-  void record(const sim::StepRecord& record, const vision::Correspondences* used = nullptr);
+  virtual void record(const sim::StepRecord& record, const vision::Correspondences* used = nullptr) = 0;
 
   /// Closes the video (the file is complete only after this). Idempotent.
-  void finish();
+  virtual void finish() = 0;
 
   /// Output frames written so far.
-  long frames() const;
+  virtual long frames() const = 0;
   /// True once a video frame was written (false: output.video off, no frame yet, or no codec).
-  bool videoWritten() const;
+  virtual bool videoWritten() const = 0;
   /// The video's codec: "avc1" (H.264), "mp4v" (MPEG-4 part 2, the fallback) or "" (no video).
-  std::string videoFourcc() const;
+  virtual std::string videoFourcc() const = 0;
   /// Frame rate of video.mp4 [fps] (ImageSchedule::videoFrameRate()).
-  double videoFrameRate() const;
+  virtual double videoFrameRate() const = 0;
   /// Simulated time of each output frame written so far [s]: frame k is images/view_%05d.png
   /// and the video's frame k.
-  const std::vector<double>& frameTimes() const;
+  virtual const std::vector<double>& frameTimes() const = 0;
   /// Width and height of the composites [px]: view width + map width (= view height) by view height.
-  unsigned int compositeWidth() const;
-  unsigned int compositeHeight() const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  virtual unsigned int compositeWidth() const = 0;
+  virtual unsigned int compositeHeight() const = 0;
 };
+
+/// Loads the media module (once per process; it stays loaded) and builds the writer of one run: the
+/// renderer (OSMesa context, textures) and the composer; creates \p run_dir/images and writes
+/// images/target.png.
+/// \param scenario    the run's configuration (camera, output, initial pose)
+/// \param scene       the loaded scene, or a Scene with only the ground when none is set; copied
+/// \param run_dir     directory of the run (e.g. AtomicOutputDir::tempPath())
+/// \param scene_file  the scene file as `scene` names it, for error messages ("" if none)
+/// \param warnings    where the one-line "no video codec" warning goes
+/// \throws InputError (file \p scene_file, key such as `quads[3].texture.image`) if a texture
+///         image cannot be read; std::runtime_error if the module cannot be loaded (the message
+///         names the files tried and the loader's error), or if the directory, the OSMesa context
+///         or a PNG cannot be written.
+std::unique_ptr<RunImageWriter> openRunImageWriter(const sim::Scenario& scenario, const vision::Scene& scene,
+                                                   const std::string& run_dir, const std::string& scene_file,
+                                                   std::ostream& warnings);
+
+/// The media module's file, found next to the running executable, else in the build tree; "" if
+/// neither exists.
+std::string mediaModulePath();
 
 }  // namespace app
 }  // namespace episervo
+
+/// The media module's one entry point (C linkage, looked up by dlsym): the writer of one run, with
+/// the arguments of openRunImageWriter(); ownership goes to the caller.
+extern "C" episervo::app::RunImageWriter* episervo_media_open_run_images(const episervo::sim::Scenario& scenario,
+                                                                         const episervo::vision::Scene& scene,
+                                                                         const std::string& run_dir,
+                                                                         const std::string& scene_file,
+                                                                         std::ostream& warnings);
