@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 #include "episervo/io/csv.h"
@@ -30,6 +31,7 @@ LogWriter::LogWriter(const std::string& path) : path_(path), buffer_(1 << 16) {
   if (!file_) throw std::runtime_error("cannot open '" + path + "' for writing");
   std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
   const auto& cols = logColumns();
+  numbers_.reserve(cols.size());  // no allocation once the rows start
   for (std::size_t i = 0; i < cols.size(); ++i) {
     std::fputs(cols[i].c_str(), file_);
     std::fputc(i + 1 < cols.size() ? ',' : '\n', file_);
@@ -41,19 +43,38 @@ LogWriter::~LogWriter() {
 }
 
 namespace {
-// Shortest decimal text that reads back to the same double.
-inline char* put(char* p, char* end, double v) {
-  if (!std::isfinite(v)) {
-    const char* s = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-    while (*s) *p++ = *s++;
-  } else {
-    p = std::to_chars(p, end, v).ptr;
+/// The end of the row's buffer and the number columns' cached texts, the next one first.
+struct Cursor {
+  char* end;
+  std::vector<LogWriter::CachedNumber>& numbers;
+  std::size_t next = 0;
+};
+// Shortest decimal text that reads back to the same double; the column's last text again when
+// its value has the same bits (to_chars is most of a row's cost: README, "Performance").
+inline char* put(char* p, Cursor& out, double v) {
+  if (out.next == out.numbers.size()) out.numbers.emplace_back();
+  LogWriter::CachedNumber& c = out.numbers[out.next++];
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  if (!c.set || c.bits != bits) {
+    char* q = c.text;
+    if (!std::isfinite(v)) {
+      const char* s = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+      while (*s) *q++ = *s++;
+    } else {
+      q = std::to_chars(q, c.text + sizeof c.text, v).ptr;
+    }
+    c.length = static_cast<unsigned char>(q - c.text);
+    c.bits = bits;
+    c.set = true;
   }
+  std::memcpy(p, c.text, c.length);
+  p += c.length;
   *p++ = ',';
   return p;
 }
-inline char* put(char* p, char* end, long v) {
-  p = std::to_chars(p, end, v).ptr;
+inline char* put(char* p, Cursor& out, long v) {
+  p = std::to_chars(p, out.end, v).ptr;
   *p++ = ',';
   return p;
 }
@@ -66,7 +87,7 @@ inline char* put(char* p, const char* s) {
 
 void LogWriter::write(const sim::StepRecord& r) {
   char line[2048];
-  char* end = line + sizeof(line) - 32;
+  Cursor end{line + sizeof(line) - 32, numbers_};
   char* p = line;
   p = put(p, end, r.step);
   p = put(p, end, r.t);

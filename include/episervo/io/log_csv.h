@@ -2,6 +2,7 @@
 /// \file log_csv.h
 /// \brief log.csv: one row per control period (README, "Outputs"), written and read back.
 
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -27,10 +28,20 @@ public:
   /// Flushes and closes; throws std::runtime_error on a write error.
   void close();
 
+  /// The text of one number column's last value (write() formats a value only when it changed:
+  /// the measurement's columns hold between camera frames, many others are constant).
+  struct CachedNumber {
+    std::uint64_t bits = 0;  ///< the double's bits (-0 and 0 differ, as their texts do)
+    bool set = false;
+    unsigned char length = 0;
+    char text[32];
+  };
+
 private:
   std::FILE* file_ = nullptr;
   std::string path_;
   std::vector<char> buffer_;
+  std::vector<CachedNumber> numbers_;  ///< one per number column, in order (grown on the first row)
 };
 
 /// A log.csv read back, column by column.
