@@ -215,16 +215,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     law_ = Law::Stop;
     return u_;
   }
-  // Step 2 starts (latched) in the terminal phase once the heading from the third view is within
-  // T_h of the target's: step 1 has zeroed the epipoles, and the terminal rotation has aligned phi.
-  const bool third_view = m.initial.valid && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
-  phi_hat_ = third_view ? geometry::headingFromThreeViews(m.initial.e, ecx0_, etx0_, params_.alpha_x) : 0.0;
-  sz_ = third_view ? m.initial.e.ei - ecx0_ : 0.0;
-  if (step_ == Step::Epipoles && params_.depth_correction && third_view && (t > params_.T || arrived_) &&
-      std::fabs(phi_hat_) <= params_.Th) {
-    step_ = Step::Depth;
-    depth_start_ = t;
-  }
+  const bool third_view = updateDepthStep(t, m);
   if (step_ == Step::Depth) {
     if (m.valid && finite(m.e)) {
       s_[0] = m.e.ecx;
@@ -236,29 +227,54 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     law_ = Law::Hold;
     return u_;
   }
-  const EpipolarSmcParams& p = params_;
   if (m.rotation_only) {
     // No parallax: the camera centre is at the target's. Terminal rotation on the measured heading.
     arrived_ = true;
     law_ = Law::Terminal;
     ref_ = EpipoleReference{};
-    const double err = std::isfinite(m.phi) ? p.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4)) : 0.0;
+    const double err = std::isfinite(m.phi) ? params_.alpha_x * std::tan(std::clamp(m.phi, -1.4, 1.4)) : 0.0;
     u_[1] = terminalStep(err).w;
     return u_;  // no epipole: the FOV guard has nothing to act on (the camera is at the target's centre)
   }
-  angles_ = geometry::anglesFromEpipoles(m.e, m.branch, p.alpha_x);
-  s_[0] = m.e.ecx - ref_.ecx;
-  s_[1] = m.e.etx - ref_.etx;
+  const robot::Twist u = epipolesStep(t, t_ref, m);
+  u_[0] = std::isfinite(u.v) ? u.v : 0.0;
+  u_[1] = std::isfinite(u.w) ? u.w : 0.0;
+  return u_;
+}
 
+bool EpipolarSmcTask::updateDepthStep(double t, const EpipoleMeasurement& m) {
+  // Step 2 starts (latched) in the terminal phase once the heading from the third view is within
+  // T_h of the target's: step 1 has zeroed the epipoles, and the terminal rotation has aligned phi.
+  const bool third_view = m.initial.valid && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
+  phi_hat_ = third_view ? geometry::headingFromThreeViews(m.initial.e, ecx0_, etx0_, params_.alpha_x) : 0.0;
+  sz_ = third_view ? m.initial.e.ei - ecx0_ : 0.0;
+  if (step_ == Step::Epipoles && params_.depth_correction && third_view && (t > params_.T || arrived_) &&
+      std::fabs(phi_hat_) <= params_.Th) {
+    step_ = Step::Depth;
+    depth_start_ = t;
+  }
+  return third_view;
+}
+
+LawInputs EpipolarSmcTask::lawInputs(const EpipoleMeasurement& m) const {
   LawInputs in;
   in.sc = s_[0];
   in.st = s_[1];
   in.ecx_dot_ref = ref_.ecx_dot;
   in.etx_dot_ref = ref_.etx_dot;
   in.sin_phi_minus_psi = std::sin(angles_.phi_minus_psi);
-  const double rc = m.e.ecx / p.alpha_x, rt = m.e.etx / p.alpha_x;
+  const double rc = m.e.ecx / params_.alpha_x, rt = m.e.etx / params_.alpha_x;
   in.cos2_phi_minus_psi = 1.0 / (1.0 + rc * rc);  // cos^2(atan r)
   in.cos2_psi = 1.0 / (1.0 + rt * rt);
+  return in;
+}
+
+robot::Twist EpipolarSmcTask::epipolesStep(double t, double t_ref, const EpipoleMeasurement& m) {
+  const EpipolarSmcParams& p = params_;
+  angles_ = geometry::anglesFromEpipoles(m.e, m.branch, p.alpha_x);
+  s_[0] = m.e.ecx - ref_.ecx;
+  s_[1] = m.e.etx - ref_.etx;
+  const LawInputs in = lawInputs(m);
 
   robot::Twist u;
   // Arrival: the images say the current camera is no longer behind the target camera
@@ -283,9 +299,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
     u = decouplingStep(in, d_hat);
   }
   if (p.fov_aware) guardFieldOfView(m.e, u);
-  u_[0] = std::isfinite(u.v) ? u.v : 0.0;
-  u_[1] = std::isfinite(u.w) ? u.w : 0.0;
-  return u_;
+  return u;
 }
 
 }  // namespace control

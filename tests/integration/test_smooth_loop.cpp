@@ -142,6 +142,15 @@ std::string startName(const ::testing::TestParamInfo<std::tuple<Start, double>>&
 INSTANTIATE_TEST_SUITE_P(TenStarts, SmoothAnalytic,
                          ::testing::Combine(::testing::ValuesIn(kStarts), ::testing::Values(0.01, 1.0 / 30.0)), startName);
 
+// The start of the 200-pose sweep (config/sweeps/poses_analytic.yaml, trial 175) where the scheduled
+// distance is furthest from the true one: d_hat / d = 4.5-5 over the last minute, above the 2m = 4
+// the layers keep stable with m = 2 (v oscillated with period 2 in (15): 211 reversals at 10 ms, 69
+// at 1/30 s). The default m = 3 is stable up to 6 (README, The margin m).
+const Start kScheduleError[] = {{"schedule_error", -6.455348485127807, -7.77393224866664, -23.081101378500826}};
+INSTANTIATE_TEST_SUITE_P(ScheduleError, SmoothAnalytic,
+                         ::testing::Combine(::testing::ValuesIn(kScheduleError), ::testing::Values(0.01, 1.0 / 30.0)),
+                         startName);
+
 // The shipped small robot (its file: the drive, the switching), each start, both periods.
 class SmallRobot : public ::testing::TestWithParam<std::tuple<Start, double>> {};
 

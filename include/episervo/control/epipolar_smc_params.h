@@ -30,7 +30,7 @@ struct EpipolarSmcParams : DecouplingGains {
   /// The smooth switching functions size their layers on max(control_period, measurement_period).
   double measurement_period = 0.0;
   Switching switching = Switching::Saturation;  ///< function replacing sign() (laws.h); Sign = the paper's laws
-  double layer_margin = 2.0;  ///< m: parameter mismatch (true / believed loop gain) the layers tolerate, >= 1
+  double layer_margin = 3.0;  ///< m: parameter mismatch (true / believed loop gain) the layers tolerate, >= 1
   double sta_L = 1.0;         ///< super-twisting: bound L on the disturbance's derivative [px/s^2], > 0
   /// Smooth modes: the terminal phase starts once the scheduled distance falls below this [m], > 0.
   double arrival_distance = 0.01;

@@ -149,6 +149,14 @@ private:
   bool initialized_ = false;
   bool arrived_ = false;
   bool stopped_ = false;
+  /// Step 1's command from a valid measurement with parallax: the law in force (terminal, (15) or
+  /// (14)) at time \p t, references at \p t_ref, then the FOV guard. Sets angles_, s_, law_, arrived_.
+  robot::Twist epipolesStep(double t, double t_ref, const EpipoleMeasurement& m);
+  /// The inputs of (14)/(15) from s_, ref_, angles_ and \p m.
+  LawInputs lawInputs(const EpipoleMeasurement& m) const;
+  /// Updates phi_hat_ and sz_ from the third view and latches step 2 when its condition holds;
+  /// returns whether the third view was valid and finite.
+  bool updateDepthStep(double t, const EpipoleMeasurement& m);
   // Smooth switching (Switching::Saturation, Switching::SuperTwisting).
   /// (14) with the switching function in force; \p d the distance used in (9).
   robot::Twist decouplingStep(const LawInputs& in, double d);

@@ -236,13 +236,13 @@ TEST(Task, RotationOnlyMeasurementTurnsInPlaceTowardPhiZero) {
     EXPECT_LE(std::fabs(u[1]), 0.4);
   }
   // Inside the boundary layer the rotation is proportional: one period removes phi (sign: deadbeat
-  // for alpha = alpha_e, Phi = alpha N dt) or 1/m of it (saturation: Phi = m alpha N dt, m = 2)
-  // instead of overshooting.
+  // for alpha = alpha_e, Phi = alpha N dt) or 1/m of it (saturation: Phi = m alpha N dt, m =
+  // controller.layer_margin, 3 by default) instead of overshooting.
   ctl::EpipoleMeasurement m;
   m.rotation_only = true;
   m.phi = 0.001;
   const double w = task.computeControlLaw(40.0, m)[1];
-  EXPECT_NEAR(w * 0.01, -0.001 / 2.0, 1e-6);
+  EXPECT_NEAR(w * 0.01, -0.001 / ctl::EpipolarSmcParams{}.layer_margin, 1e-6);
   ctl::EpipolarSmcParams p;
   p.switching = ctl::Switching::Sign;
   ctl::EpipolarSmcTask sign(p);

@@ -151,7 +151,7 @@ TEST(Switching, TerminalRotationOnHeldFramesReachesZeroWithoutCrossing) {
     p.control_period = dt;
     p.measurement_period = Tm;
     ctl::EpipolarSmcTask task(p);
-    EXPECT_NEAR(task.terminalBoundaryLayer(), 2.0 * kAlpha * 0.4 * Tm, 1e-12);
+    EXPECT_NEAR(task.terminalBoundaryLayer(), p.layer_margin * kAlpha * 0.4 * Tm, 1e-12);
     task.initialize(measure({-3.0, -8.0, -30.0 * kDeg}, alpha_true));
     geo::Pose2 pose{-0.001, -0.03, -6.0 * kDeg};
     ctl::EpipoleMeasurement held = measure(pose, alpha_true);
