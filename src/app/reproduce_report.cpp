@@ -121,6 +121,35 @@ void claimNoise(const Reproduction& r, Claims& claims) {
                                         : "small here, although it is not controlled."));
 }
 
+/// Table I's trends against f and d and the range of the ratios ours / paper (the five cases ran).
+void tableOneTrends(const double* paper_c, const double* paper_t, const double* ours_c, const double* ours_t,
+                    std::ostringstream& md) {
+  md << "\nTrends (columns 1–3: f = 4, 6, 8 mm at d = 8.54 m; columns 2, 4, 5: d = 8.54, 14.56, 19.92 m at "
+        "f = 6 mm):\n";
+  const auto trend = [&](const char* what, const double* paper, const double* ours, int a, int b, int c) {
+    // The shape of the three values: each step up or down ("rises", "falls", "falls then rises", ...).
+    const auto word = [&](const double* v) {
+      const std::string first = v[b] > v[a] ? "rises" : "falls", second = v[c] > v[b] ? "rises" : "falls";
+      return first == second ? first : first + " then " + second;
+    };
+    const bool agree = word(paper) == word(ours);
+    md << "- " << what << ": the paper's " << word(paper) << ", ours " << word(ours) << " — "
+       << (agree ? "the trends agree." : "**the trends do not agree.**") << "\n";
+  };
+  trend("MSE ξ_c against f", paper_c, ours_c, 0, 1, 2);
+  trend("MSE ξ_t against f", paper_t, ours_t, 0, 1, 2);
+  trend("MSE ξ_c against d", paper_c, ours_c, 1, 3, 4);
+  trend("MSE ξ_t against d", paper_t, ours_t, 1, 3, 4);
+  double lo = 1e300, hi = 0.0;
+  for (int i = 0; i < 5; ++i)
+    for (double q : {ours_c[i] / paper_c[i], ours_t[i] / paper_t[i]}) {
+      lo = std::min(lo, q);
+      hi = std::max(hi, q);
+    }
+  md << "- The ratios ours / paper range from " << fixed(lo, 1) << "× to " << fixed(hi, 1)
+     << "×: the values are not of one order of magnitude, and the paper's units are not known.\n";
+}
+
 void tableOne(const Reproduction& r, std::ostringstream& md) {
   const char* paper_cols[] = {"f=4 d=8.54 (3,-8,30)", "f=6 d=8.54 (-3,-8,-30)", "f=8 d=8.54 (-3,-8,-30)",
                               "f=6 d=14.56 (-4,-14,-25)", "f=6 d=19.92 (6,-19,22)"};
@@ -169,32 +198,7 @@ void tableOne(const Reproduction& r, std::ostringstream& md) {
   };
   ratios("MSE ξ_c", paper_c, ours_c);
   ratios("MSE ξ_t", paper_t, ours_t);
-  if (all) {
-    md << "\nTrends (columns 1–3: f = 4, 6, 8 mm at d = 8.54 m; columns 2, 4, 5: d = 8.54, 14.56, 19.92 m at "
-          "f = 6 mm):\n";
-    const auto trend = [&](const char* what, const double* paper, const double* ours, int a, int b, int c) {
-      // The shape of the three values: each step up or down ("rises", "falls", "falls then rises", ...).
-      const auto word = [&](const double* v) {
-        const std::string first = v[b] > v[a] ? "rises" : "falls", second = v[c] > v[b] ? "rises" : "falls";
-        return first == second ? first : first + " then " + second;
-      };
-      const bool agree = word(paper) == word(ours);
-      md << "- " << what << ": the paper's " << word(paper) << ", ours " << word(ours) << " — "
-         << (agree ? "the trends agree." : "**the trends do not agree.**") << "\n";
-    };
-    trend("MSE ξ_c against f", paper_c, ours_c, 0, 1, 2);
-    trend("MSE ξ_t against f", paper_t, ours_t, 0, 1, 2);
-    trend("MSE ξ_c against d", paper_c, ours_c, 1, 3, 4);
-    trend("MSE ξ_t against d", paper_t, ours_t, 1, 3, 4);
-    double lo = 1e300, hi = 0.0;
-    for (int i = 0; i < 5; ++i)
-      for (double q : {ours_c[i] / paper_c[i], ours_t[i] / paper_t[i]}) {
-        lo = std::min(lo, q);
-        hi = std::max(hi, q);
-      }
-    md << "- The ratios ours / paper range from " << fixed(lo, 1) << "× to " << fixed(hi, 1)
-       << "×: the values are not of one order of magnitude, and the paper's units are not known.\n";
-  }
+  if (all) tableOneTrends(paper_c, paper_t, ours_c, ours_t, md);
   const ReproduceCaseResult* reference = r.ran(kTable1[1]);
   const double pixel_um = reference ? reference->scenario.camera.pixel_mm * 1000.0 : 10.0;
   md << "\nOurs: mean of ξ² over the rows with t ≤ T (summary.json `mse_xi_c_px2`, `mse_xi_t_px2`), in px² with "
