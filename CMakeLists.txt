@@ -12,7 +12,7 @@ endif()
 option(EPISERVO_BUILD_TESTS "Build the gtest suites" ${PROJECT_IS_TOP_LEVEL})
 option(EPISERVO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 
-find_package(VISP REQUIRED COMPONENTS visp_core visp_io)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_io visp_vs visp_visual_features)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

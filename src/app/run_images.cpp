@@ -86,6 +86,9 @@ std::string lawLabel(control::Law law) {
     case control::Law::Stop: return "stop (degenerate)";
     case control::Law::Depth: return "depth (step 2)";
     case control::Law::Pbvs: return "pbvs (polar law)";
+    case control::Law::Ibvs: return "ibvs (image points)";
+    case control::Law::TwoStepEpipoles: return "two-step 1 (epipoles)";
+    case control::Law::TwoStepPoints: return "two-step 2 (points)";
   }
   return control::toString(law);
 }

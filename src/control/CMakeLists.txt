@@ -1,1 +1,1 @@
-target_sources(episervo_control PRIVATE references.cpp decoupling.cpp laws.cpp epipolar_smc_task.cpp depth_correction.cpp epipolar_smc_params.cpp law_in_force.cpp epipolar_smc_controller.cpp pbvs_controller.cpp)
+target_sources(episervo_control PRIVATE references.cpp decoupling.cpp laws.cpp epipolar_smc_task.cpp depth_correction.cpp epipolar_smc_params.cpp law_in_force.cpp epipolar_smc_controller.cpp pbvs_controller.cpp ibvs_controller.cpp two_step_controller.cpp)

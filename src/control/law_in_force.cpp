@@ -12,6 +12,9 @@ const char* toString(Law law) {
     case Law::Stop: return "stop";
     case Law::Depth: return "depth";
     case Law::Pbvs: return "pbvs";
+    case Law::Ibvs: return "ibvs";
+    case Law::TwoStepEpipoles: return "two_step_epipoles";
+    case Law::TwoStepPoints: return "two_step_points";
   }
   return "unknown";
 }

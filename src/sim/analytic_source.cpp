@@ -4,16 +4,28 @@
 
 #include "episervo/geometry/epipoles.h"
 #include "episervo/geometry/third_view.h"
+#include "episervo/sim/controllers.h"
 
 namespace episervo {
 namespace sim {
 
-AnalyticSource::AnalyticSource(const Scenario& scenario)
+AnalyticSource::AnalyticSource(const Scenario& scenario, const vision::Scene* scene)
     : alpha_x_(scenario.camera.alphaX()),
+      scene_(scene && controllerNeedsPoints(scenario) ? scene : nullptr),
+      camera_(scenario.camera.alphaX(), scenario.camera.alphaY(), scenario.camera.image_size_px[0],
+              scenario.camera.image_size_px[1]),
       initial_pose_(scenario.robot.initial_pose),
-      third_view_(scenario.controller.smc.depth_correction) {}
+      third_view_(scenario.controller.smc.depth_correction) {
+  if (scene_) vision::projectLandmarks(*scene_, geometry::Pose2{}, camera_, target_);
+}
 
-void AnalyticSource::measureAt(const geometry::Pose2& pose, control::EpipoleMeasurement& m) const {
+void AnalyticSource::measureAt(const geometry::Pose2& pose, control::EpipoleMeasurement& m) {
+  if (scene_) {
+    vision::projectLandmarks(*scene_, pose, camera_, current_);
+    vision::matchCorrespondences(current_, target_, matches_);
+    m.points = &matches_;
+    m.points_valid = true;
+  }
   m.e = geometry::analyticEpipoles(pose, alpha_x_);
   m.branch = geometry::analyticBranch(pose);
   m.valid = std::isfinite(m.e.ecx) && std::isfinite(m.e.etx);
@@ -46,6 +58,7 @@ void AnalyticSource::measure(const geometry::Pose2& pose, control::EpipoleMeasur
     m.valid = false;
     m.initial.valid = false;  // the third view is as stale as the rest
     m.pose.valid = false;
+    m.points_valid = false;
   }
 }
 

@@ -51,6 +51,7 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
   matches_.current.reserve(n);
   matches_.target.reserve(n);
   matches_.is_outlier.reserve(n);
+  matches_.target_depths.reserve(n);
   estimator_.reserve(n);  // no allocation in a frame, whatever the number of points seen
   estimate_.inliers.reserve(n);
   frozen_monitor_.reserve(2 * n);
@@ -77,10 +78,12 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
     if (faults) faults->corruptImage(true_camera_, matches_);
   }
   m.points = &matches_;
+  m.points_valid = true;
   m.pose.valid = false;
   if (frozen_monitor_.update(matches_, pose)) {
     markFrozenImage(rec, matches_.size());
     m.valid = false;
+    m.points_valid = false;
     m.initial.valid = false;  // the third view is as stale as the rest
     return;
   }

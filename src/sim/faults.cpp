@@ -90,12 +90,14 @@ void FaultInjector::corruptImage(const vision::CameraModel& camera, vision::Corr
       m.current[kept] = m.current[i];
       m.target[kept] = m.target[i];
       m.is_outlier[kept] = m.is_outlier[i];
+      if (!m.target_depths.empty()) m.target_depths[kept] = m.target_depths[i];
       ++kept;
     }
     m.ids.resize(kept);
     m.current.resize(kept);
     m.target.resize(kept);
     m.is_outlier.resize(kept);
+    if (!m.target_depths.empty()) m.target_depths.resize(kept);
   }
   if (frame_.outlier_ratio > 0.0) vision::corruptCurrentPoints(m, {0.0, frame_.outlier_ratio}, camera, rng_burst_);
 }

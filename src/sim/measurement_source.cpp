@@ -11,7 +11,8 @@ namespace sim {
 
 std::unique_ptr<MeasurementSource> makeMeasurementSource(const Scenario& scenario, const vision::Scene* scene) {
   switch (scenario.epipoles.source) {
-    case EpipolesConfig::Source::Analytic: return std::make_unique<AnalyticSource>(scenario);
+    case EpipolesConfig::Source::Analytic:
+      return std::make_unique<AnalyticSource>(scenario, scene);
     case EpipolesConfig::Source::Estimated:
       if (!scene) throw ConfigError("scene", "epipoles.source: estimated needs a scene file");
       return std::make_unique<EpipoleSensor>(scenario, *scene);

@@ -87,6 +87,8 @@ void ControllerConfig::validate() const {
   common::requirePositive(focal_mm, "ControllerConfig::focal_mm");
   smc.validate();
   pbvs.validate();
+  ibvs.validate();
+  two_step.validate();
 }
 
 void SimConfig::validate() const {

@@ -145,6 +145,7 @@ void Correspondences::clear() {
   current.clear();
   target.clear();
   is_outlier.clear();
+  target_depths.clear();
 }
 
 void matchCorrespondences(const ImagePoints& current, const ImagePoints& target, Correspondences& out) {
@@ -156,6 +157,8 @@ void matchCorrespondences(const ImagePoints& current, const ImagePoints& target,
   out.current.reserve(capacity);
   out.target.reserve(capacity);
   out.is_outlier.reserve(capacity);
+  const bool depths = target.depths.size() == target.size();
+  if (depths) out.target_depths.reserve(capacity);
   std::size_t i = 0, j = 0;
   while (i < current.size() && j < target.size()) {
     if (current.ids[i] < target.ids[j]) {
@@ -167,6 +170,7 @@ void matchCorrespondences(const ImagePoints& current, const ImagePoints& target,
       out.current.push_back(current.pixels[i]);
       out.target.push_back(target.pixels[j]);
       out.is_outlier.push_back(0);
+      if (depths) out.target_depths.push_back(target.depths[j]);
       ++i;
       ++j;
     }

@@ -61,3 +61,7 @@ episervo_add_gtest(episervo_fov_loop_tests
 episervo_add_gtest(episervo_pbvs_loop_tests
   SOURCES test_pbvs_loop.cpp
   LIBS episervo_io episervo_core)
+# The image-based baselines (issue 18: ibvs, two_step) in closed loop on the room scene, analytic epipoles.
+episervo_add_gtest(episervo_baselines_loop_tests
+  SOURCES test_baselines_loop.cpp
+  LIBS episervo_io episervo_core)

@@ -16,7 +16,6 @@
 namespace sim = episervo::sim;
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 
 class PbvsLoop : public ::testing::TestWithParam<std::string> {};
 
@@ -27,14 +26,7 @@ TEST_P(PbvsLoop, ConvergesOnTheFig2Starts) {
   sim::Simulation s(sc);
   episervo::test::LoopEnvelope env;
   const sim::RunSummary summary = s.run([&](const sim::StepRecord& r) { env.add(r); });
-  const episervo::geometry::Pose2& f = summary.final_pose;
-  EXPECT_LE(std::fabs(f.x), 0.02) << "final x [m]";
-  EXPECT_LE(std::fabs(f.z), 0.02) << "final z [m]";
-  EXPECT_LE(std::fabs(f.phi), 1.0 * kDeg) << "final phi [rad]";
-  EXPECT_LE(env.max_z, 0.01) << "the polar law approaches from behind: z <= +1 cm";
-  EXPECT_LE(env.max_v, 1.2 + 1e-12);
-  EXPECT_LE(env.max_w, 2.0 + 1e-12);
-  EXPECT_FALSE(env.nonfinite);
+  episervo::test::expectBaselineConverged(summary, env, 0.01);  // the polar law approaches from behind: z <= +1 cm
   EXPECT_EQ(summary.hold_steps, 0);
 }
 

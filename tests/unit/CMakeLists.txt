@@ -5,7 +5,7 @@ set_property(DIRECTORY PROPERTY LABELS unit)
 
 episervo_add_gtest(episervo_core_tests
   SOURCES common/test_random.cpp geometry/test_geometry.cpp robot/test_unicycle.cpp robot/test_actuator.cpp
-          control/test_control.cpp control/test_smooth.cpp control/test_depth_correction.cpp control/test_pbvs.cpp
+          control/test_control.cpp control/test_smooth.cpp control/test_depth_correction.cpp control/test_pbvs.cpp control/test_ibvs.cpp control/test_two_step.cpp
           control/test_fov.cpp sim/test_faults.cpp sim/test_resection_handover.cpp
   LIBS episervo_core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision/CMakeLists.txt)

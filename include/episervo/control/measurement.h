@@ -5,7 +5,8 @@
 /// The epipoles and their branch are what the commuted SMC uses. A measurement source that has
 /// them also gives the image points they were estimated from and the relative pose of the
 /// estimate, for controllers that servo on points (IBVS) or on the pose (PBVS); the analytic
-/// source gives no points and the true relative pose, with its scale.
+/// source gives the true relative pose, with its scale, and the exact projections of the scene's
+/// landmarks only for a controller that servos on points (sim::ControllerType::needs_points).
 
 #include <Eigen/Core>
 
@@ -50,8 +51,12 @@ struct EpipoleMeasurement {
   bool heading_measured = false;
   /// The correspondences of the frame (estimated source: current[i] and target[i] are the images
   /// of one landmark, absolute pixels, noise and outliers included), owned by the source and
-  /// valid until its next frame; nullptr with the analytic source.
+  /// valid until its next frame; with the analytic source, the exact projections (no noise) when
+  /// the controller needs points and the scenario has a scene, else nullptr.
   const vision::Correspondences* points = nullptr;
+  /// The points are this frame's image, whatever the estimate did with them (false: no points, or
+  /// a frozen image refused). The IBVS baseline servos on them, not on the epipoles.
+  bool points_valid = false;
   /// The relative pose: of the estimate (estimated source, when the estimate was accepted), or
   /// the true one (analytic source).
   RelativePose pose;

@@ -18,7 +18,13 @@ namespace sim {
 struct ControllerType {
   const char *name;
   std::unique_ptr<control::Controller> (*make)(const Scenario &scenario);
+  /// It servos on image points: the analytic source then also projects the scene's landmarks
+  /// (control::EpipoleMeasurement::points), and the scenario must have a scene.
+  bool needs_points = false;
 };
+
+/// Whether the controller \p scenario selects servos on image points (ControllerType::needs_points).
+bool controllerNeedsPoints(const Scenario &scenario);
 
 /// Every registered controller, in registration order (sim/controllers.cpp: one
 /// line each).

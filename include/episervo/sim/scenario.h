@@ -19,7 +19,9 @@
 #include "episervo/common/config_error.h"
 #include "episervo/common/units.h"
 #include "episervo/control/epipolar_smc_params.h"
+#include "episervo/control/ibvs_controller.h"
 #include "episervo/control/pbvs_controller.h"
+#include "episervo/control/two_step_controller.h"
 #include "episervo/geometry/pose.h"
 #include "episervo/robot/unicycle.h"
 #include "episervo/vision/camera.h"
@@ -88,6 +90,10 @@ struct ControllerConfig {
   }
   /// The PBVS baseline's gains, `controller.pbvs_k_*` (its scale without a metric pose: smc.d, `controller.d_m`).
   control::PbvsParams pbvs;
+  /// The IBVS baseline's adaptive gain and point count, `controller.ibvs_*`.
+  control::IbvsParams ibvs;
+  /// The two-step epipolar servo's gains, `controller.two_step_*` (its believed distance: smc.d).
+  control::TwoStepParams two_step;
   void validate() const;
 };
 

@@ -113,6 +113,9 @@ struct Correspondences {
   /// Ground truth for evaluation only (the estimator ignores it): 1 where
   /// corruptCurrentPoints() replaced the current point by a random one, else 0.
   std::vector<std::uint8_t> is_outlier;
+  /// Depth of the landmark in the target camera [m], when the target image carries depths (the
+  /// taught view's; the IBVS baseline's interaction matrix at the desired pose); else empty.
+  std::vector<double> target_depths;
 
   std::size_t size() const { return ids.size(); }
   /// Empties the vectors, keeping their capacity.

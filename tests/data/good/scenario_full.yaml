@@ -63,6 +63,15 @@ controller:
   pbvs_k_rho: 0.25
   pbvs_k_alpha: 0.6
   pbvs_k_beta: -0.12
+  ibvs_lambda_0: 0.6
+  ibvs_lambda_inf: 0.15
+  ibvs_lambda_slope: 3
+  ibvs_min_points: 5
+  two_step_v_mps: 0.25
+  two_step_lambda_t: 2.5
+  two_step_kc: 1.2
+  two_step_tol_px: 1.5
+  two_step_lambda_z: 0.4
 sim:
   dt_s: 0.02
   duration_s: 90

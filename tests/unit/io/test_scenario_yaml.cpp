@@ -94,6 +94,15 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.pbvs.k_rho, b.controller.pbvs.k_rho);
   EXPECT_EQ(a.controller.pbvs.k_alpha, b.controller.pbvs.k_alpha);
   EXPECT_EQ(a.controller.pbvs.k_beta, b.controller.pbvs.k_beta);
+  EXPECT_EQ(a.controller.ibvs.lambda_0, b.controller.ibvs.lambda_0);
+  EXPECT_EQ(a.controller.ibvs.lambda_inf, b.controller.ibvs.lambda_inf);
+  EXPECT_EQ(a.controller.ibvs.lambda_slope, b.controller.ibvs.lambda_slope);
+  EXPECT_EQ(a.controller.ibvs.min_points, b.controller.ibvs.min_points);
+  EXPECT_EQ(a.controller.two_step.v, b.controller.two_step.v);
+  EXPECT_EQ(a.controller.two_step.lambda_t, b.controller.two_step.lambda_t);
+  EXPECT_EQ(a.controller.two_step.kc, b.controller.two_step.kc);
+  EXPECT_EQ(a.controller.two_step.tol_px, b.controller.two_step.tol_px);
+  EXPECT_EQ(a.controller.two_step.lambda_z, b.controller.two_step.lambda_z);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_ratio, b.epipoles.estimator.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_px, b.epipoles.estimator.min_parallax_px);
@@ -373,8 +382,9 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 31 (3 of them pbvs) + sim 8 + output 5 + faults 11
-  EXPECT_EQ(docs.size(), 84u);
+  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 40 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
+  // output 5 + faults 11
+  EXPECT_EQ(docs.size(), 93u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

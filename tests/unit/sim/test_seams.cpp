@@ -58,7 +58,7 @@ TEST(ControllerRegistry, BuildsThePbvsBaselineByName) {
 // itself for a caller that did not validate.
 TEST(ControllerRegistry, AnUnknownTypeIsAConfigErrorNamingTheMember) {
   sim::Scenario s;
-  s.controller.type = "ibvs";
+  s.controller.type = "lqr";
   for (const auto &attempt :
        {std::function<void()>([&] { s.validate(); }), std::function<void()>([&] { sim::makeController(s); })}) {
     try {
@@ -67,7 +67,7 @@ TEST(ControllerRegistry, AnUnknownTypeIsAConfigErrorNamingTheMember) {
     } catch (const episervo::ConfigError &e) {
       EXPECT_EQ(e.member(), &s.controller.type);
       EXPECT_EQ(e.name(), "ControllerConfig::type");
-      EXPECT_EQ(e.message(), "expected one of epipolar_smc|pbvs, got \"ibvs\"");
+      EXPECT_EQ(e.message(), "expected one of epipolar_smc|pbvs|ibvs|two_step, got \"lqr\"");
     }
   }
   EXPECT_THROW(sim::Simulation{s}, episervo::ConfigError);
