@@ -46,9 +46,9 @@ episervo_layer(common)
 episervo_layer(geometry DEPENDS common PUBLIC_LIBS visp_core Eigen3::Eigen)
 episervo_layer(robot DEPENDS geometry)
 # OpenCV's modules by name: the vision layer needs core, imgproc and calib3d only (imgcodecs and
-# videoio are the media module's).
+# videoio are the media module's). The control layer's IBVS baseline uses ViSP's vpServo.
 episervo_layer(vision DEPENDS geometry PRIVATE_LIBS opencv_core opencv_imgproc opencv_calib3d)
-episervo_layer(control DEPENDS robot vision)
+episervo_layer(control DEPENDS robot vision PRIVATE_LIBS visp_vs visp_visual_features)
 episervo_layer(sim DEPENDS control)
 episervo_layer(io DEPENDS sim PRIVATE_LIBS yaml-cpp nlohmann_json::nlohmann_json)
 episervo_layer(render DEPENDS vision PRIVATE_LIBS PkgConfig::OSMESA visp_io)
