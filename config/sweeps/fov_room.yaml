@@ -6,7 +6,7 @@
 #   episervo sweep config/sweeps/fov_room.yaml --keep-runs -j 2      # -> out/fov_room/
 #   python3 src/scripts/fov-sweep-report.py out/fov_room
 name: fov_room
-base: ../scenarios/default.yaml
+base: ../scenarios/analytic.yaml
 trials: 200
 seed: 14
 vary:

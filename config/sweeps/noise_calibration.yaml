@@ -4,7 +4,7 @@
 # sim.seed, derived from (seed, trial id).
 #   episervo sweep config/sweeps/noise_calibration.yaml         # -> out/noise_calibration/
 name: noise_calibration
-base: ../scenarios/default.yaml
+base: ../scenarios/analytic.yaml
 trials: 20
 seed: 2
 vary:

@@ -2,7 +2,7 @@
 # noise, the paper's gains, dt = 10 ms, 120 s. Success: |x| <= 1 cm and |phi| <= 0.5 deg at the end.
 #   episervo sweep config/sweeps/poses_analytic.yaml            # -> out/poses_analytic/
 name: poses_analytic
-base: ../scenarios/default.yaml
+base: ../scenarios/analytic.yaml
 trials: 200
 seed: 1
 vary:

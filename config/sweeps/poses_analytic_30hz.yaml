@@ -3,7 +3,7 @@
 # Success: |x| <= 1 cm and |phi| <= 0.5 deg at the end.
 #   episervo sweep config/sweeps/poses_analytic_30hz.yaml       # -> out/poses_analytic_30hz/
 name: poses_analytic_30hz
-base: ../scenarios/default.yaml
+base: ../scenarios/analytic.yaml
 trials: 200
 seed: 1
 vary:

@@ -6,7 +6,7 @@
 #   episervo sweep config/sweeps/room_handover_s1.yaml -j 2      # -> out/room_handover_s1/
 # Results: README, "Noise on the room".
 name: room_handover_s1
-base: ../scenarios/default.yaml
+base: ../scenarios/analytic.yaml
 trials: 100
 seed: 7
 vary:

@@ -66,6 +66,7 @@ void runCases(const ReproducePaths& p, Reproduction& r, std::ostream& out, std::
     ro.overrides = caseOverrides(c, r.quick, p.scene.string());
     ro.out_dir = (p.dir / "runs" / c.name).string();
     ro.progress = false;
+    ro.where_to_look = false;  // the index page links every case's products
     std::ostringstream o, e;
     const auto t0 = std::chrono::steady_clock::now();
     res.status = runScenario(ro, o, e, &res.summary, &res.scenario);

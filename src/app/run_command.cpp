@@ -33,6 +33,19 @@ std::string defaultRunFolder(const std::string& name) {
                                   "with a letter or a digit, or --out DIR");
   return (std::filesystem::path("out") / folder).string();
 }
+void printWhereToLook(std::ostream& out, const std::string& folder) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder);
+  const auto line = [&](const char* what, const std::string& name, const char* about) {
+    if (fs::exists(dir / name)) out << "  " << what << (dir / name).string() << about << "\n";
+  };
+  line("run page: ", "index.html", "  (open it in a browser: video, time slider, plots, summary)");
+  line("video:    ", "video.mp4", "");
+  line("figures:  ", "plots/", "");
+  line("images:   ", "images/", "");
+  out << "  data:     " << (dir / "log.csv").string() << ", summary.json, config.resolved.yaml\n";
+}
+
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err, sim::RunSummary* summary_out,
                 sim::Scenario* scenario_out) {
   return withExitStatus(err, [&]() -> int {
@@ -50,6 +63,7 @@ int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err,
     out << scenario.name << ": " << outcomeText(s) << ", final (x, z, phi) = (" << s.final_pose.x << " m, "
         << s.final_pose.z << " m, " << s.final_pose.phi * common::kRadToDeg << " deg), " << s.final_distance_m
         << " m from the target, " << s.steps << " steps in " << run.wall_time_s << " s -> " << run.folder << "\n";
+    if (options.where_to_look) printWhereToLook(out, run.folder);
     if (summary_out) *summary_out = s;
     if (scenario_out) *scenario_out = scenario;
     return kExitOk;

@@ -250,13 +250,16 @@ TEST_F(Cli, HeldColumnMarksTheRowsWhoseEpipolesWereNotMeasured) {
   EXPECT_GT(zeros, 100);  // one per camera frame outside the freeze: about 30 per second
 }
 
+// Convergence only: images and plots off (the default scenario's and camera_rate's images are
+// tested by the run page's tests on a shortened run; at full length they cost about 30 s and 3 min of CPU).
 TEST_F(Cli, EveryShippedScenarioRunsAndConverges) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(fs::path(EPISERVO_SOURCE_DIR) / "config" / "scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     ++n;
     const std::string o = (dir_ / e.path().stem()).string();
-    const Result r = runEpiservo("run " + e.path().string() + " --out " + o);
+    const Result r =
+        runEpiservo("run " + e.path().string() + " --set output.images=off --set output.plots=false --out " + o);
     ASSERT_EQ(r.status, 0) << e.path() << "\n" << r.output;
     std::ifstream js(o + "/summary.json");
     const nlohmann::json j = nlohmann::json::parse(js);

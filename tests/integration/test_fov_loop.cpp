@@ -37,7 +37,7 @@ struct LoopRun {
 };
 
 LoopRun run(const std::vector<std::string>& overrides, bool with_scene, bool keep_rows = true) {
-  const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/default.yaml"), overrides);
+  const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/analytic.yaml"), overrides);
   sim::Simulation s(sc, with_scene ? &room() : nullptr);
   LoopRun out;
   out.summary = s.run([&](const sim::StepRecord& r) {
@@ -67,7 +67,7 @@ TEST(FovVisibility, AnalyticRunsReportWhatACameraWouldHaveLostWithoutChangingThe
     const LoopRun plain = run(ov, false);
     const LoopRun seen = run(ov, true);
     ASSERT_EQ(plain.rows.size(), seen.rows.size());
-    const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/default.yaml"), ov);
+    const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/analytic.yaml"), ov);
     const sim::LandmarkVisibility visibility(
         room(), episervo::vision::CameraModel(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0],
                                               sc.camera.image_size_px[1]));
@@ -163,10 +163,10 @@ TEST(FovLoop, TheSameSignStartOfTheIssueConvergesOnEstimatedEpipoles) {
 // per trial, for the starts that see at least 20 landmarks at t = 0: |x| <= 2 cm, |phi| <= 0.5 deg
 // at the end, and never fewer than 12 landmarks in view. No tolerance is added to them: they are
 // the issue's. (Starts that see fewer than 20 at t = 0 are outside the bound; they only have to
-// keep the robot's command finite, which every run checks.) 12 trials: 25 s of CPU measured before the
-// estimator speed-up of perf (#16), 6 s wall on 2 threads after it.
+// keep the robot's command finite, which every run checks.) 40 trials, the issue's subset: 3.0 s of CPU (8.6 s wall at
+// load 14 on 2 cores), measured 2026-12-15.
 TEST(FovSweep, RoomSceneSubsetConvergesWithTheSceneInView) {
-  constexpr int kTrials = 12;
+  constexpr int kTrials = 40;
   const io::SweepDefinition sweep = io::loadSweep(sourcePath("config/sweeps/fov_room.yaml"));
   struct Outcome {
     int visible0 = -1;

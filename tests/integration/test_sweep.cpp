@@ -115,7 +115,7 @@ std::vector<std::map<std::string, std::string>> readTrials(const fs::path& p) {
   return rows;
 }
 
-const std::string kBase = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/default.yaml";
+const std::string kBase = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/analytic.yaml";
 
 /// A small, fast sweep: 13 trials of 20 s, a pose, a number and two kinds of choices
 /// (one with commas, quoted in the CSV).

@@ -12,13 +12,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-#include <sstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "episervo/app/run_command.h"
 #include "episervo/app/run_page.h"
@@ -62,8 +63,9 @@ std::string attribute(const std::string& html, const std::string& id, const std:
 
 double number(const std::string& s) { return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr); }
 
-/// One short run with images shared by the tests: the default scenario on the room scene,
-/// 10 s, a frame every 20 control periods (0.2 s): 51 frames, a 5 fps video of 10.2 s.
+/// One short run with images shared by the tests: the default scenario as shipped (the whole
+/// pipeline: the room scene, sigma = 0.5 px, estimated epipoles, images every 20 control periods as
+/// JPEG, plots) shortened to 10 s: 51 frames (0.2 s apart), a 5 fps video of 10.2 s.
 class RunPage : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -71,17 +73,18 @@ class RunPage : public ::testing::Test {
     fs::remove_all(*dir_);
     episervo::app::RunOptions o;
     o.scenario_path = kSource + "/config/scenarios/default.yaml";
-    o.overrides = {"scene=" + kSource + "/scenes/default.yaml", "sim.duration_s=10", "output.images=every_n",
-                   "output.images_every_n=20"};
+    o.overrides = {"sim.duration_s=10"};
     o.out_dir = (*dir_ / "run").string();
     std::ostringstream out, err;
     status_ = episervo::app::runScenario(o, out, err);
     err_ = new std::string(err.str());
+    out_ = new std::string(out.str());
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
     delete dir_;
     delete err_;
+    delete out_;
   }
   static fs::path run() { return *dir_ / "run"; }
   static nlohmann::json data() {
@@ -92,10 +95,12 @@ class RunPage : public ::testing::Test {
   }
   static fs::path* dir_;
   static std::string* err_;
+  static std::string* out_;
   static int status_;
 };
 fs::path* RunPage::dir_ = nullptr;
 std::string* RunPage::err_ = nullptr;
+std::string* RunPage::out_ = nullptr;
 int RunPage::status_ = -1;
 
 TEST_F(RunPage, IsSelfContainedAndCarriesTheRunsData) {
@@ -137,6 +142,45 @@ TEST_F(RunPage, IsSelfContainedAndCarriesTheRunsData) {
   EXPECT_EQ(d["outcome"].get<std::string>().rfind("Did not converge: after 10.0 s", 0), 0u) << d["outcome"];
   // The links name files that exist.
   for (const auto& f : d["files"]) EXPECT_TRUE(fs::exists(run() / f["href"].get<std::string>())) << f["href"];
+}
+
+// The default scenario is the whole pipeline (README, "The two commands"): what it ran, and where
+// the console says to look, one line per product, each an existing path of the run folder.
+TEST_F(RunPage, TheDefaultScenarioRunsTheWholePipelineAndSaysWhereToLook) {
+  ASSERT_EQ(status_, 0) << *err_;
+  const std::string folder = fs::absolute(run()).lexically_normal().string();
+  std::istringstream lines(*out_);
+  std::string line;
+  std::vector<std::string> printed;
+  while (std::getline(lines, line)) printed.push_back(line);
+  ASSERT_EQ(printed.size(), 6u) << *out_;
+  EXPECT_EQ(printed[0].rfind("default: ", 0), 0u) << printed[0];
+  EXPECT_NE(printed[0].find("-> " + folder), std::string::npos) << printed[0];
+  const std::vector<std::pair<std::string, std::string>> expected = {{"  run page: ", "index.html"},
+                                                                     {"  video:    ", "video.mp4"},
+                                                                     {"  figures:  ", "plots/"},
+                                                                     {"  images:   ", "images/"},
+                                                                     {"  data:     ", "log.csv"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const std::string path = (fs::path(folder) / expected[i].second).string();
+    EXPECT_EQ(printed[i + 1].rfind(expected[i].first + path, 0), 0u) << printed[i + 1];
+    EXPECT_TRUE(fs::exists(path)) << path;
+  }
+  // The pieces: estimated epipoles from noisy projections of the room, camera images, the figures.
+  const std::string config = readFile(run() / "config.resolved.yaml");
+  for (const char* k : {"source: estimated", "estimator: planar_ransac", "handover: resection", "noise_px: 0.5",
+                        "depth_correction: true"})
+    EXPECT_NE(config.find(k), std::string::npos) << k;
+  const nlohmann::json summary = nlohmann::json::parse(readFile(run() / "summary.json"));
+  EXPECT_GE(summary["min_visible"].get<int>(), 20) << "the room is in view";
+  EXPECT_EQ(summary["hold_steps"].get<int>(), 0) << "every frame measured both epipoles";
+  int cams = 0;
+  for (const auto& e : fs::directory_iterator(run() / "images"))
+    cams += e.path().filename().string().rfind("cam_", 0) == 0;
+  EXPECT_EQ(cams, 51);
+  EXPECT_TRUE(fs::is_regular_file(run() / "images" / "cam_00050.jpg"));
+  for (const char* f : {"path.png", "epipoles.png", "states.png", "inputs.png"})
+    EXPECT_GT(fs::file_size(run() / "plots" / f), 10000u) << f;
 }
 
 TEST(RunPageOutcome, SaysWhetherAndWhyInWords) {
