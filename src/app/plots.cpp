@@ -443,6 +443,20 @@ std::vector<std::string> runSettings(const RunData& r, const fs::path& plots, co
   return s;
 }
 
+/// runGnuplot() with its messages in `<prefix>_gnuplot.log` beside the figures, removed when all went
+/// well; after a failure, none of the \p expected figures is left behind.
+void runGnuplotOrClean(const PlotOptions& options, const std::string& script, const std::vector<std::string>& settings,
+                       const fs::path& prefix, const std::vector<std::string>& expected) {
+  std::error_code ec;
+  try {
+    runGnuplot(options, script, settings, prefix.string() + "_gnuplot.log", expected);
+  } catch (...) {
+    for (const std::string& f : expected) fs::remove(f, ec);
+    fs::remove(prefix.string() + "_gnuplot.log", ec);
+    throw;
+  }
+}
+
 /// plot-compare.gp's per-run arrays (LOG, SERIES, LABEL, X0, Z0, PHI0); the envelope of a long
 /// log is written into \p tmp_dir.
 std::vector<std::string> runArraySettings(const std::vector<RunData>& runs, const std::vector<std::string>& labels,
@@ -567,15 +581,62 @@ void writeComparisonPlots(const std::vector<std::string>& run_dirs, const std::v
   std::vector<std::string> expected;
   for (const char* fig : {"_paths", "_epipoles"})
     for (const std::string& ext_name : formatList(options)) expected.push_back(prefix.string() + fig + "." + ext_name);
-  // gnuplot's messages go to a log beside the figures, removed when all went well; after a
-  // failure, no figure of this comparison is left behind.
-  try {
-    runGnuplot(options, script, s, prefix.string() + "_gnuplot.log", expected);
-  } catch (...) {
-    for (const std::string& f : expected) fs::remove(f, ec);
-    fs::remove(prefix.string() + "_gnuplot.log", ec);
-    throw;
+  runGnuplotOrClean(options, script, s, prefix, expected);
+}
+
+void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,
+                            const std::vector<std::array<double, 2>>& landmarks_xz, const FovPlotCamera& camera,
+                            const std::string& out_prefix, const PlotOptions& options) {
+  if (run_dirs.empty() || labels.size() != run_dirs.size())
+    throw std::invalid_argument("plots: writeFovComparisonPlot needs runs and one label per run");
+  if (out_prefix.empty()) throw std::invalid_argument("plots: writeFovComparisonPlot needs an output prefix");
+  const std::string formats = formatsSetting(options);
+  const std::string script = findPlotScript("plot-fov.gp", options);
+  Extent ext;
+  for (const std::string& d : run_dirs) {
+    const RunData r = readRun(d);
+    for (std::size_t i = 0; i < r.t.size(); ++i) ext.add(r.x[i], r.z[i]);
   }
+  for (const auto& l : landmarks_xz) ext.add(l[0], l[1]);
+  const fs::path prefix = fs::absolute(out_prefix);
+  std::error_code ec;
+  if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path(), ec);
+  if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
+  TempDir tmp;
+  const std::string landmarks = (fs::path(tmp.path()) / "landmarks.csv").string();
+  {
+    std::ofstream f(landmarks);
+    for (const auto& l : landmarks_xz) f << gpNumber(l[0]) << "," << gpNumber(l[1]) << "\n";
+    if (landmarks_xz.empty()) f << "nan,nan\n";  // gnuplot refuses an empty file
+    if (!f) throw std::runtime_error("plots: cannot write '" + landmarks + "'");
+  }
+  const std::size_t n = run_dirs.size();
+  std::string dashes = "1";  // the first run solid, the others dashed over it
+  for (std::size_t i = 1; i < n; ++i) dashes += " 2";
+  std::vector<std::string> s = {
+      "n_runs=" + std::to_string(n),
+      "array LOG[" + std::to_string(n) + "]",
+      "array LABEL[" + std::to_string(n) + "]",
+      "landmarks=" + gpString(landmarks),
+      "out_prefix=" + gpString(prefix.string()),
+      "formats=" + gpString(formats),
+      "half_fov_deg=" + gpNumber(camera.half_fov_deg),
+      "ecx_bound=" + gpNumber(camera.ecx_bound_px),
+      "image_half=" + gpNumber(camera.image_half_px),
+      "min_points=" + std::to_string(camera.min_points),
+      "dashes=" + gpString(dashes),
+      "xmin=" + gpNumber(ext.xmin - 1.0),
+      "xmax=" + gpNumber(ext.xmax + 1.0),
+      "zmin=" + gpNumber(ext.zmin - 1.0),
+      "zmax=" + gpNumber(ext.zmax + 1.0),
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    s.push_back("LOG[" + std::to_string(i + 1) + "]=" + gpString((fs::path(run_dirs[i]) / "log.csv").string()));
+    s.push_back("LABEL[" + std::to_string(i + 1) + "]=" + gpString(labels[i]));
+  }
+  std::vector<std::string> expected;
+  for (const std::string& e : formatList(options)) expected.push_back(prefix.string() + "." + e);
+  runGnuplotOrClean(options, script, s, prefix, expected);
 }
 
 }  // namespace app

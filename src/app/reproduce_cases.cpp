@@ -21,6 +21,17 @@ std::vector<ReproduceCase> reproduceCases() {
     c.push_back({c[i].name + "_depth", c[i].file, "depth", c[i].estimated_override, c[i].estimated, 1, c[i].name});
   c.push_back({"depth_correction_off", "depth_correction", "depth", false, false, 0, ""});
   c.push_back({"depth_correction", "depth_correction", "depth", false, false, -1, "depth_correction_off"});
+  // Keeping the scene in view (issue 14): each start with the paper's references and with the
+  // FOV-aware servo, analytic epipoles on the room scene (visibility is logged, the path is the
+  // analytic one), the file's switching; the figure only (no per-run plots).
+  for (const FovComparison& f : fovComparisons())
+    for (const int fov : {0, 1}) {
+      ReproduceCase fc{fov ? f.aware : f.paper, f.file, "fov", false, false, -1, ""};
+      fc.plots = false;
+      fc.pose = f.pose;
+      fc.fov = fov;
+      c.push_back(fc);
+    }
   // Switching (issue 13): the paper's cases say controller.switching: sign; each again with the
   // default, side by side in the report (plots for the inputs figures; Table I's without plots).
   // Estimated ones first (slow).
@@ -37,6 +48,17 @@ std::vector<ReproduceCase> reproduceCases() {
 }
 
 const char* defaultSwitching() { return control::toString(control::EpipolarSmcParams{}.switching); }
+
+const std::vector<FovComparison>& fovComparisons() {
+  static const std::vector<FovComparison> f = {
+      {"fov_issue", "(6, −12, −15°), the same-sign start of issue 14", "fig2_a", "[6, -12, -15]", "fov_issue_paper",
+       "fov_issue_aware"},
+      {"fov_fig2_a", "Fig. 2 (a), (−3, −8, −30°)", "fig2_a", "", "fov_fig2_a_paper", "fov_fig2_a_aware"},
+      {"fov_fig2_b", "Fig. 2 (b), (−4, −14, 0°)", "fig2_b", "", "fov_fig2_b_paper", "fov_fig2_b_aware"},
+      {"fov_fig2_c", "Fig. 2 (c), (7, −18, 9°)", "fig2_c", "", "fov_fig2_c_paper", "fov_fig2_c_aware"},
+  };
+  return f;
+}
 
 const std::vector<ReproduceFigure>& reproduceFigures() {
   static const std::vector<ReproduceFigure> figures = {
@@ -58,6 +80,11 @@ std::vector<std::string> caseOverrides(const ReproduceCase& c, bool quick, const
   if (c.estimated_override) {
     ov.push_back("epipoles.source=estimated");
     ov.push_back("scene=" + scene);
+  }
+  if (c.group == "fov") {
+    ov.push_back("scene=" + scene);
+    if (!c.pose.empty()) ov.push_back("robot.initial_pose=" + c.pose);
+    ov.push_back(c.fov ? "controller.fov_aware=true" : "controller.fov_aware=false");
   }
   if (c.file == "fig6_noise") ov.push_back("sim.seed=1");
   if (c.depth >= 0) ov.push_back(c.depth ? "controller.depth_correction=true" : "controller.depth_correction=false");

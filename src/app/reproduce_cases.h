@@ -24,6 +24,10 @@ struct ReproduceCase {
   /// controller.switching (defaultSwitching()) instead of the file's sign ("" if none).
   std::string sign_case;
   bool plots = true;  ///< write the run's plots (output.plots)
+  /// Keeping the scene in view (group "fov"): the start (robot.initial_pose, "" as in the file),
+  /// controller.fov_aware (0 the paper's references, 1 the FOV-aware servo), on the room scene.
+  std::string pose = "";
+  int fov = -1;
 };
 
 struct ReproduceCaseResult {
@@ -39,6 +43,17 @@ struct ReproduceFigure {
   std::string prefix, title;
   std::vector<std::string> members;
 };
+
+/// Keeping the scene in view: a start run with the paper's law and with the FOV-aware servo,
+/// drawn side by side in DIR/figures/<prefix>.png.
+struct FovComparison {
+  std::string prefix, title;  ///< figure file prefix in DIR/figures/, its title
+  std::string file, pose;     ///< the scenario (stem) and its start override ("" as in the file)
+  std::string paper, aware;   ///< the two cases: controller.fov_aware false and true
+};
+
+/// The FOV comparisons: the same-sign start (6, -12, -15 deg) and the Fig. 2 poses.
+const std::vector<FovComparison>& fovComparisons();
 
 /// Every case, slow (estimated) ones first: they start first when the runs go in parallel.
 std::vector<ReproduceCase> reproduceCases();
@@ -56,6 +71,7 @@ struct Reproduction {
   std::vector<ReproduceCaseResult> results;  ///< one per case
   std::map<std::string, bool> figure_ok;     ///< per ReproduceFigure::prefix
   bool fig3_ok = false;
+  std::map<std::string, bool> fov_ok;     ///< per FovComparison::prefix
   std::vector<std::string> figure_notes;  ///< why a figure is missing
   double total_s = 0.0;
 

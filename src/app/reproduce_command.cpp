@@ -5,7 +5,9 @@
 #include "episervo/app/reproduce_command.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -17,7 +19,9 @@
 #include "episervo/app/plots.h"
 #include "episervo/app/run_command.h"
 #include "episervo/app/worker_pool.h"
+#include "episervo/common/units.h"
 #include "episervo/io/files.h"
+#include "episervo/io/scene_yaml.h"
 #include "episervo/io/yaml_strict.h"
 #include "reproduce_cases.h"
 #include "text_format.h"
@@ -90,6 +94,41 @@ void runCases(const ReproducePaths& p, Reproduction& r, std::ostream& out, std::
   });
 }
 
+/// Keeping the scene in view: each start's paper's path beside its FOV-aware path, with the room's
+/// landmarks (plot-fov.gp).
+void drawFovFigures(const ReproducePaths& p, Reproduction& r, std::ostream& err) {
+  std::vector<std::array<double, 2>> landmarks;
+  try {
+    for (const vision::Landmark& l : io::loadScene(p.scene.string()).landmarks)
+      landmarks.push_back({l.position[0], l.position[2]});
+  } catch (const std::exception& e) {
+    err << "episervo: reproduce: " << p.scene.string() << ": " << e.what() << "\n";
+  }
+  for (const FovComparison& f : fovComparisons()) {
+    r.fov_ok[f.prefix] = false;
+    const ReproduceCaseResult* aware = r.ran(f.aware);
+    if (!aware || !r.ran(f.paper)) {
+      r.figure_notes.push_back(f.prefix + ": not drawn (a run failed)");
+      continue;
+    }
+    const sim::Scenario& sc = aware->scenario;
+    FovPlotCamera camera;
+    camera.image_half_px = 0.5 * sc.camera.image_size_px[0];
+    camera.half_fov_deg = std::atan(camera.image_half_px / sc.camera.alphaX()) * common::kRadToDeg;
+    camera.ecx_bound_px = camera.image_half_px - sc.controller.smc.fov_margin;
+    camera.min_points = sc.epipoles.estimator.min_points;
+    try {
+      writeFovComparisonPlot({(p.dir / "runs" / f.aware).string(), (p.dir / "runs" / f.paper).string()},
+                             {"FOV-aware (controller.fov_aware: true)", "the paper's law (fov_aware: false)"},
+                             landmarks, camera, (p.figures / f.prefix).string());
+      r.fov_ok[f.prefix] = true;
+    } catch (const std::exception& e) {
+      err << "episervo: reproduce: " << f.prefix << " figure: " << e.what() << "\n";
+      r.figure_notes.push_back(f.prefix + ": not drawn: " + e.what());
+    }
+  }
+}
+
 /// The comparison figures, and Fig. 3 (fig2_c's own time plots, copied).
 void drawFigures(const ReproducePaths& p, Reproduction& r, std::ostream& err) {
   for (const ReproduceFigure& g : reproduceFigures()) {
@@ -127,10 +166,12 @@ void drawFigures(const ReproducePaths& p, Reproduction& r, std::ostream& err) {
     }
   }
   if (!r.fig3_ok) r.figure_notes.push_back("fig3: not copied");
+  drawFovFigures(p, r, err);
 }
 
 bool figureFailure(const Reproduction& r) {
   if (!r.fig3_ok) return true;
+  if (std::any_of(r.fov_ok.begin(), r.fov_ok.end(), [](const auto& f) { return !f.second; })) return true;
   return std::any_of(r.figure_ok.begin(), r.figure_ok.end(), [](const auto& f) { return !f.second; });
 }
 

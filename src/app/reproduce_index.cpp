@@ -62,6 +62,11 @@ std::string reproduceIndexHtml(const Reproduction& r, const std::string& dir) {
       if (fs::exists(root / f))
         h += "<a href=\"" + f + "\"><img src=\"" + f + "\" alt=\"" + escape(g.title) + "\"></a>";
     }
+  for (const FovComparison& f : fovComparisons()) {
+    const std::string file = "figures/" + f.prefix + ".png";
+    if (fs::exists(root / file))
+      h += "<a href=\"" + file + "\"><img src=\"" + file + "\" alt=\"" + escape(f.title) + "\"></a>";
+  }
   h += "</p>\n<h2>Cases</h2>\n<table>\n<tr><th>case</th><th>scenario</th><th>outcome</th><th>final x [cm]</th>"
        "<th>final &phi; [deg]</th><th>links</th></tr>\n";
   for (std::size_t i = 0; i < r.cases.size(); ++i) {
@@ -69,7 +74,11 @@ std::string reproduceIndexHtml(const Reproduction& r, const std::string& dir) {
     const ReproduceCaseResult& res = r.results[i];
     const std::string run = "runs/" + c.name + "/";
     h += "<tr><td>" + escape(c.name) + "</td><td>" + escape(c.file) + ".yaml" +
-         (c.estimated_override ? " (estimated)" : "") + (c.depth == 1 ? " (step 2)" : "") + "</td>";
+         (c.estimated_override ? " (estimated)" : "") + (c.depth == 1 ? " (step 2)" : "") +
+         (c.fov == 0   ? " (room, fov_aware: false)"
+          : c.fov == 1 ? " (room, fov_aware: true)"
+                       : "") +
+         "</td>";
     if (!res.ran) {
       h += "<td class=\"bad\">did not run (exit status " + std::to_string(res.status) + ")</td><td></td><td></td>";
     } else {

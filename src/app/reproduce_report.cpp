@@ -212,7 +212,7 @@ void everyCase(const Reproduction& r, std::ostringstream& md) {
   for (std::size_t i = 0; i < r.cases.size(); ++i) {
     const ReproduceCase& c = r.cases[i];
     const ReproduceCaseResult& res = r.results[i];
-    if (c.group == "depth" || c.group == "smooth") continue;  // in their own sections
+    if (c.group == "depth" || c.group == "smooth" || c.group == "fov") continue;  // in their own sections
     const std::string epipoles = c.estimated ? "estimated" : "analytic";
     if (!res.ran) {
       md << "| `" << c.name << "` | " << epipoles << " | — | failed (exit " << res.status
@@ -311,6 +311,43 @@ void casesShort(const Reproduction& r, std::ostringstream& md) {
   md << "\n";
 }
 
+/// Keeping the scene in view: the paper's references (18) and the FOV-aware servo from the same starts.
+void fovComparison(const Reproduction& r, std::ostringstream& md) {
+  md << "## Keeping the scene in view: the paper's law and the FOV-aware servo side by side\n\n"
+        "The paper's figures run its references (18) (`controller.fov_aware: false`, as their scenario files "
+        "say). Each start again with the FOV-aware servo (`controller.fov_aware: true`, the default), everything "
+        "else as in the file: analytic epipoles on the room scene (`scenes/default.yaml`), whose landmarks in the "
+        "camera's image are counted at every row (`visible`) although the analytic epipoles do not need them: "
+        "what a camera would have lost. Runs `runs/fov_*`.\n\n";
+  md << "| start (x, z, φ) | law | fewest landmarks in view | time with fewer than epipoles.min_points [s] | "
+        "path [m] | settled at [s] | final x [cm] | final φ [deg] | outcome |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const FovComparison& f : fovComparisons()) {
+    for (const std::string& name : {f.paper, f.aware}) {
+      const ReproduceCaseResult* res = r.ran(name);
+      const std::string law = name == f.paper ? "paper (18)" : "FOV-aware";
+      if (!res) {
+        md << "| `" << name << "` | " << law << " | run failed | | | | | | |\n";
+        continue;
+      }
+      const sim::RunSummary& s = res->summary;
+      md << "| " << poseText(res->scenario.robot.initial_pose) << " | " << law << " | " << s.min_visible << " | "
+         << fixed(s.view_lost_s, 2) << " | " << fixed(s.path_length_m, 2) << " | "
+         << (s.settle_time_s >= 0.0 ? fixed(s.settle_time_s, 1) : std::string("—")) << " | "
+         << signedFixed(s.final_pose.x * 100.0, 2) << " | " << signedFixed(s.final_pose.phi * kRadToDeg, 3) << " | "
+         << s.outcome << " |\n";
+    }
+  }
+  md << "\n";
+  for (const FovComparison& f : fovComparisons()) {
+    md << "### " << f.title << "\n\n";
+    const auto ok = r.fov_ok.find(f.prefix);
+    if (ok == r.fov_ok.end() || !ok->second)
+      md << "(not drawn: see the errors of `episervo reproduce`)\n\n";
+    else
+      md << "![" << f.prefix << "](figures/" << f.prefix << ".png)\n\n";
+  }
+}
+
 void depthCorrection(const Reproduction& r, std::ostringstream& md) {
   md << "## Depth correction (step 2, `controller.depth_correction`)\n\n"
         "Every case again with the second step (runs `runs/<case>_depth/`), which drives the robot along its "
@@ -386,6 +423,7 @@ std::string reproduceReport(const Reproduction& r, int& shown) {
   everyCase(r, md);
   casesShort(r, md);
   switchingComparison(r, md);
+  fovComparison(r, md);
   depthCorrection(r, md);
   figures(r, md);
   md << "Total wall time: " << fixed(r.total_s, 1) << " s with " << r.jobs << " parallel run(s).\n";

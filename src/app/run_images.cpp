@@ -224,7 +224,7 @@ void RunImageWriter::Impl::printDiskEstimate(const fs::path& cam, const fs::path
                 "episervo: images: about %.0f frames of %.0f kB (measured on the first), about %.0f MB in images/%s\n",
                 count, per_frame / 1e3, mb,
                 scenario.output.image_format == sim::OutputConfig::ImageFormat::Png && mb > 100.0
-                    ? " (output.image_format: jpg is about 30 % smaller)"
+                    ? " (output.image_format: jpg is about 35 % smaller)"
                     : "");
   warnings << text;
 }

@@ -310,7 +310,7 @@ std::vector<KeyDef> keyTable() {
 
     key("output.images", [](auto& s) -> auto& { return s.output.images; }, "-", "camera images to write: " + choices<Images>()),
     key("output.images_every_n", [](auto& s) -> auto& { return s.output.images_every_n; }, "1", "with every_n: one frame every N control periods, >= 1"),
-    key("output.image_format", [](auto& s) -> auto& { return s.output.image_format; }, "-", "file format of images/*: " + choices<ImageFormat>() + " (png: lossless; jpg: JPEG quality 90, about 1.6x smaller)"),
+    key("output.image_format", [](auto& s) -> auto& { return s.output.image_format; }, "-", "file format of images/*: " + choices<ImageFormat>() + " (png: lossless; jpg: JPEG quality 90, about 35 % smaller)"),
     key("output.video", [](auto& s) -> auto& { return s.output.video; }, "-", "with images on: also write video.mp4"),
     key("output.plots", [](auto& s) -> auto& { return s.output.plots; }, "-", "write per-run plots (gnuplot)"),
 

@@ -8,7 +8,8 @@
 #   n_runs; LOG[i], LABEL[i]   arrays: each run's log.csv and its name in the legend
 #   landmarks                  CSV file of the scene's landmarks, two columns x_m,z_m, no header
 #   out_prefix                 writes out_prefix.png (and .svg with formats = "png svg")
-# optionally (defaults in brackets): formats ["png"], half_fov_deg [28.07: 320 px at 600 px],
+# optionally (defaults in brackets): dashes [all "1"]: one gnuplot dashtype per run, e.g. "1 2" (a run drawn
+#   dashed over a solid one shows both where the paths coincide), formats ["png"], half_fov_deg [28.07: 320 px at 600 px],
 #   wedge_t ["0 4 10 30"]: instants of the wedges [s], wedge_len [4 m], ecx_bound [280 px],
 #   image_half [320 px], min_points [8], xmin xmax zmin zmax [-9, 9, -14, 21]
 # For example (README, "Keeping the scene in view", the figure config/figures/fov_paths.png):
@@ -39,6 +40,11 @@ term_cmd(fmt) = (fmt eq "svg") ? \
   sprintf("set terminal png size %d,%d enhanced font '%s' 11 background rgb 'white'", W, H, font)
 palette_words = "#0072B2 #D55E00 #009E73 #CC79A7 #E69F00 #56B4E9 #000000"
 color(i) = word(palette_words, (i - 1) % 7 + 1)
+# The wedges in lighter tints of the runs' colours (half-way to white): the full colours are the paths'.
+light_words = "#80B9D9 #EAAF80 #80CFB9 #E6BCD3 #F3D080 #ABDAF4 #808080"
+light(i) = word(light_words, (i - 1) % 7 + 1)
+if (!exists("dashes")) dashes = ""
+dash(i) = (i <= words(dashes)) ? int(word(dashes, i)) : 1
 h = half_fov_deg * pi / 180.0
 
 set datafile separator ','
@@ -75,14 +81,14 @@ do for [fmt in formats] {
       if (wx == wx && (i == 1 || k > 0)) {  # the start is common: its wedge once
         n_arrows = n_arrows + 2
         set arrow n_arrows - 1 from wx, wz to wx - wedge_len * sin(wp - h), wz + wedge_len * cos(wp - h) nohead \
-            linewidth 1 dashtype 2 linecolor rgb color(i) back
+            linewidth 1 dashtype 2 linecolor rgb light(i) back
         set arrow n_arrows from wx, wz to wx - wedge_len * sin(wp + h), wz + wedge_len * cos(wp + h) nohead \
-            linewidth 1 dashtype 2 linecolor rgb color(i) back
+            linewidth 1 dashtype 2 linecolor rgb light(i) back
       }
     }
   }
   plot landmarks using 1:2 with points pointtype 7 pointsize 0.5 linecolor rgb "#888888" title "landmarks of the scene", \
-       for [i = 1:n_runs] LOG[i] using (column("x_m")):(column("z_m")) every 10 with lines linewidth 2.2 linecolor rgb color(i) \
+       for [i = 1:n_runs] LOG[i] using (column("x_m")):(column("z_m")) every 10 with lines linewidth 2.2 dashtype dash(i) linecolor rgb color(i) \
            title LABEL[i], \
        for [i = 1:n_runs] '+' every ::0::0 using (X0[i]):(Z0[i]) with points pointtype 7 pointsize 1.3 \
            linecolor rgb color(i) notitle, \
@@ -102,7 +108,7 @@ do for [fmt in formats] {
   set label 1 sprintf("epipoles.min_points = %d", min_points) at graph 0.02, first min_points offset 0, 0.6 \
       font ",9" noenhanced
   plot for [i = 1:n_runs] LOG[i] using (column("t_s")):(column("visible")) every 10 with lines linewidth 2 \
-           linecolor rgb color(i) notitle
+           dashtype dash(i) linecolor rgb color(i) notitle
   unset arrow; unset label
 
   # ---- (c) e_cx against time
@@ -113,7 +119,7 @@ do for [fmt in formats] {
   set key default
   set key bottom right Left reverse samplen 2 nobox noenhanced
   plot for [i = 1:n_runs] LOG[i] using (column("t_s")):(column("ecx_true_px")) every 10 with lines linewidth 2 \
-           linecolor rgb color(i) notitle, \
+           dashtype dash(i) linecolor rgb color(i) notitle, \
        for [s in "-1 1"] (real(s) * ecx_bound) with lines dashtype 2 linewidth 1.2 linecolor rgb "#000000" \
            title (s eq "1" ? sprintf("bound ±%g px", ecx_bound) : ""), \
        for [s in "-1 1"] (real(s) * image_half) with lines dashtype 3 linewidth 1.2 linecolor rgb "#777777" \

@@ -41,7 +41,7 @@ episervo_add_gtest(episervo_faults_loop_tests
 # episervo reproduce --quick: every run of Section VI, the figures and report.md.
 episervo_add_gtest(episervo_reproduce_tests
   SOURCES test_reproduce.cpp
-  LIBS episervo_app nlohmann_json::nlohmann_json)
+  LIBS episervo_app nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 add_dependencies(episervo_reproduce_tests episervo)
 # Depth correction, step 2 (issue 8): analytic poses, the unobservable start, estimated with noise.
 episervo_add_gtest(episervo_depth_tests

@@ -13,10 +13,12 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "episervo/app/plots.h"
-#include "run_episervo.h"
 #include "read_file.h"
+#include "run_episervo.h"
 
 namespace fs = std::filesystem;
 
@@ -133,6 +135,47 @@ TEST(Reproduce, QuickRunsEverythingAndWritesTheReport) {
     EXPECT_LE(smooth.at("reversals_v").get<long>(), 20) << c;
     EXPECT_LE(smooth.at("reversals_w").get<long>(), 20) << c;
     EXPECT_GT(sign.at("reversals_w").get<long>(), 100) << c;
+  }
+  // Keeping the scene in view (issue 14): each start with the paper's references and with the FOV-aware
+  // servo, on the room scene, side by side in one figure; the paper's cases themselves keep fov_aware: false.
+  EXPECT_NE(readFile(out / "runs" / "fig2_a" / "config.resolved.yaml").find("fov_aware: false"), std::string::npos);
+  EXPECT_NE(report.find("## Keeping the scene in view: the paper's law and the FOV-aware servo side by side"),
+            std::string::npos);
+  for (const char* start : {"issue", "fig2_a", "fig2_b", "fig2_c"}) {
+    const std::string prefix = std::string("fov_") + start;
+    const auto paper = nlohmann::json::parse(readFile(out / "runs" / (prefix + "_paper") / "summary.json"));
+    const auto aware = nlohmann::json::parse(readFile(out / "runs" / (prefix + "_aware") / "summary.json"));
+    EXPECT_NE(readFile(out / "runs" / (prefix + "_aware") / "config.resolved.yaml").find("fov_aware: true"),
+              std::string::npos);
+    EXPECT_GE(aware.at("min_visible").get<int>(), 0) << prefix << ": the room scene is in the run";
+    EXPECT_TRUE(aware.at("converged").get<bool>()) << prefix;
+    // The issue's bound for the FOV-aware servo: never fewer than 12 landmarks in view. The paper's law
+    // from the issue's same-sign start swings the scene out of the image (fewer than epipoles.min_points);
+    // from the Fig. 2 starts (opposite signs) it keeps the scene too.
+    EXPECT_GE(aware.at("min_visible").get<int>(), 12) << prefix;
+    if (prefix == "fov_issue") EXPECT_LT(paper.at("min_visible").get<int>(), 8) << prefix;
+    EXPECT_NE(report.find("figures/" + prefix + ".png"), std::string::npos) << prefix;
+    // The figure, read back: plot-fov.gp's 1500 x 900 canvas, not blank, and in the map panel (a) (the
+    // left 565 px, up to the legend) both paths in their colours, the FOV-aware one solid #0072B2 and
+    // the paper's dashed #D55E00 over it (within 40 per channel: the core of a 2.6 px anti-aliased line).
+    // Only the paths are drawn in these colours there (the field-of-view wedges are in lighter tints, more
+    // than 80 away in a channel), and a path of 6 m at about 25 px/m has more than 150 such pixels even
+    // half covered by the other's dashes.
+    const cv::Mat fig = cv::imread((out / "figures" / (prefix + ".png")).string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(fig.empty()) << prefix;
+    EXPECT_EQ(fig.cols, 1500);
+    EXPECT_EQ(fig.rows, 900);
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(fig, mean, stddev);
+    EXPECT_GT(stddev[0], 10.0) << prefix << ": blank";
+    const cv::Mat map = fig(cv::Rect(0, 0, 565, 900));
+    const auto count = [&](int r, int g, int b) {
+      cv::Mat mask;
+      cv::inRange(map, cv::Scalar(b - 40, g - 40, r - 40), cv::Scalar(b + 40, g + 40, r + 40), mask);
+      return cv::countNonZero(mask);
+    };
+    EXPECT_GT(count(0x00, 0x72, 0xB2), 150) << prefix << ": the FOV-aware path";
+    EXPECT_GT(count(0xD5, 0x5E, 0x00), 150) << prefix << ": the paper's path";
   }
   // index.html: the report, the figures and every case, with links that resolve.
   {

@@ -28,6 +28,7 @@
 /// gnuplot itself is `PlotOptions::gnuplot`, else `$EPISERVO_GNUPLOT`, else `gnuplot` on PATH;
 /// PNGs use the `pngcairo` terminal when gnuplot has it, `png` otherwise.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,26 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& options = Plot
 /// no runs or labels.size() is neither 0 nor run_dirs.size().
 void writeComparisonPlots(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,
                           const std::string& out_prefix, const PlotOptions& options = PlotOptions());
+
+/// The camera of a field-of-view figure (writeFovComparisonPlot()).
+struct FovPlotCamera {
+  double half_fov_deg = 28.0725;  ///< atan(W / 2 / alpha_x) [deg]
+  double ecx_bound_px = 280.0;    ///< W / 2 - controller.fov_margin_px [px]
+  double image_half_px = 320.0;   ///< W / 2 [px]
+  int min_points = 8;             ///< epipoles.min_points
+};
+
+/// Keeping the scene in view, several runs of one start (`episervo reproduce`: the paper's law
+/// and the FOV-aware servo): writes `<out_prefix>.png/.svg` with src/scripts/plot-fov.gp: (a) the
+/// x–z plane with \p landmarks_xz (the scene's landmarks, x and z [m]), the paths and the camera's
+/// field of view at a few instants, (b) the landmarks in view (log.csv's `visible`), (c) e_cx at the
+/// true pose with the bound and the image border. The first run is drawn solid, the others dashed
+/// over it (both show where the paths coincide); the wedges are in lighter tints. The runs' logs
+/// need `visible` and `ecx_true_px` (a run with a scene). The x–z range holds every path and
+/// landmark. Throws as writeComparisonPlots() does.
+void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,
+                            const std::vector<std::array<double, 2>>& landmarks_xz, const FovPlotCamera& camera,
+                            const std::string& out_prefix, const PlotOptions& options = PlotOptions());
 
 /// Full path of a plot script (`plot-run.gp`, `plot-compare.gp`), searched as described above.
 /// Throws std::runtime_error listing the places looked at when it is nowhere.

@@ -6,7 +6,7 @@
 /// relative to the sweep file):
 /// \code{.yaml}
 /// name: poses_analytic            # optional; default: the file's stem
-/// base: ../scenarios/default.yaml # the scenario every trial starts from (required)
+/// base: ../scenarios/analytic.yaml # the scenario every trial starts from (required)
 /// trials: 200                     # number of trials, ids 0 .. trials-1 (required)
 /// seed: 1                         # base seed, a non-negative integer (default 1)
 /// vary:                           # optional; dotted scenario keys, as `--set` names them
