@@ -6,7 +6,7 @@ usage: switching-tables.py EPISERVO [--jobs J] [--save RESULTS.json] [--write RE
 
 Runs, under `nice -n 10`, J cases at a time (default 2) in a temporary folder it creates and removes:
   1. the ten starts (Fig. 2 a-c, Fig. 4 a-b and five over the sweep's range) on
-     config/scenarios/default.yaml (the defaults: FOV-aware references, layer margin 3) with
+     config/scenarios/analytic.yaml (the defaults: FOV-aware references, layer margin 3) with
      `robot.initial_pose`, `sim.dt_s` 0.01 and 1/30, `controller.switching` sign, saturation,
      super_twisting (60 `episervo run`);
   2. config/sweeps/poses_analytic.yaml (10 ms) and poses_analytic_30hz.yaml (1/30 s), each with
@@ -137,7 +137,7 @@ def sweep(binary, tmp, jobs, name, switching):
 def cases():
     """(key, scenario file, --set list) of every single run."""
     c = []
-    default = os.path.join(SCENARIOS, "default.yaml")
+    default = os.path.join(SCENARIOS, "analytic.yaml")
     small = os.path.join(SCENARIOS, "small_robot.yaml")
     for name, x, z, phi in STARTS:
         pose = "robot.initial_pose=[%r,%r,%r]" % (x, z, phi)
