@@ -35,6 +35,7 @@ void EpipolarSmcParams::validate() const {
   requirePositive(Mz, "EpipolarSmcParams::Mz");
   requirePositive(depth_boundary_layer, "EpipolarSmcParams::depth_boundary_layer");
   requireOpen(depth_min_bearing, 0.0, kHalfPi, "(0, pi/2)", "EpipolarSmcParams::depth_min_bearing");
+  requireNonNegative(depth_lateral_distance, "EpipolarSmcParams::depth_lateral_distance");
   requirePositive(fov_half_width, "EpipolarSmcParams::fov_half_width");
   requireNonNegative(fov_margin, "EpipolarSmcParams::fov_margin");
   requirePositive(fov_ratio, "EpipolarSmcParams::fov_ratio");

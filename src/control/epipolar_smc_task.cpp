@@ -43,11 +43,14 @@ void EpipolarSmcTask::initialize(const EpipoleMeasurement& m0) {
   stopped_ = false;
   ecx0_ = m0.e.ecx;
   etx0_ = m0.e.etx;
-  const bool observable = depthObservable(etx0_, params_.alpha_x, params_.depth_min_bearing);
+  depth_from_position_ = m0.position.valid;
+  const bool observable = depth_from_position_ || depthObservable(etx0_, params_.alpha_x, params_.depth_min_bearing);
   step_ = params_.depth_correction && !observable ? Step::DepthUnobservable : Step::Epipoles;
   depth_start_ = -1.0;
   phi_hat_ = 0.0;
   sz_ = 0.0;
+  zhat_ = 0.0;
+  xhat_ = 0.0;
   sta_c_.reset();
   sta_t_.reset();
   sta_term_.reset();
@@ -58,23 +61,46 @@ double EpipolarSmcTask::depthBoundaryLayer() const {
   return bz * std::max(params_.depth_boundary_layer, 2.0 * params_.Mz * params_.updatePeriod());
 }
 
+double EpipolarSmcTask::depthPositionLayer() const {
+  return std::max(params_.depth_boundary_layer, 2.0 * params_.Mz * params_.updatePeriod());
+}
+
+double EpipolarSmcTask::lateralHeadingReference(double xhat, double zhat) const {
+  const double L = params_.depth_lateral_distance;
+  if (!(L > 0.0)) return 0.0;
+  // (4): x' = -v sin(phi). Forward (z < 0) with phi = atan(x / (|z| + L)) the robot heads for the point L beyond the
+  // target on its axis; backward (z > 0) the sign flips. The ramp brings phi_r to 0 as |z| -> 0.
+  const double dist = std::fabs(zhat);
+  return std::atan(xhat * signum(-zhat) / (dist + L)) * std::min(1.0, 4.0 * dist / L);
+}
+
 double EpipolarSmcTask::depthHeadingBoundaryLayer() const {
   return std::max(terminalBoundaryLayer(), params_.alpha_x * std::tan(params_.Th));
 }
 
-const vpColVector& EpipolarSmcTask::depthStep(bool third_view) {
+const vpColVector& EpipolarSmcTask::depthStep(bool measured) {
   const EpipolarSmcParams& p = params_;
   ref_ = EpipoleReference{};
-  if (!third_view) {
+  if (!measured) {
     law_ = Law::Hold;
     return u_;
   }
   law_ = Law::Depth;
   DepthLawInputs in;
-  in.sz = sz_;
-  in.sign_bz = -signum(etx0_);  // sign(b_z) = sign(x0) = -sign(e_tx(0)) for z0 < 0
   in.heading_px = p.alpha_x * std::tan(phi_hat_);
-  const robot::Twist u = depthLaw(in, p.Mz, depthBoundaryLayer(), p.N, depthHeadingBoundaryLayer());
+  double layer;
+  if (depth_from_position_) {
+    // v = -M_z sat(z_hat / Phi_p): z < 0 (behind the target) drives forward; the layer in metres.
+    in.sz = zhat_;
+    in.sign_bz = 1.0;
+    layer = depthPositionLayer();
+    in.heading_px = p.alpha_x * std::tan(phi_hat_ - lateralHeadingReference(xhat_, zhat_));
+  } else {
+    in.sz = sz_;
+    in.sign_bz = -signum(etx0_);  // sign(b_z) = sign(x0) = -sign(e_tx(0)) for z0 < 0
+    layer = depthBoundaryLayer();
+  }
+  const robot::Twist u = depthLaw(in, p.Mz, layer, p.N, depthHeadingBoundaryLayer());
   u_[0] = std::isfinite(u.v) ? u.v : 0.0;
   u_[1] = std::isfinite(u.w) ? u.w : 0.0;
   return u_;
@@ -220,7 +246,16 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
   const bool third_view = m.initial.valid && std::isfinite(m.initial.e.ei) && std::isfinite(m.initial.e.eip);
   phi_hat_ = third_view ? geometry::headingFromThreeViews(m.initial.e, ecx0_, etx0_, params_.alpha_x) : 0.0;
   sz_ = third_view ? m.initial.e.ei - ecx0_ : 0.0;
-  if (step_ == Step::Epipoles && params_.depth_correction && third_view && (t > params_.T || arrived_) &&
+  // Step 2 on the scaled pose: its depth and heading (the third view's s_z is still reported).
+  const bool position =
+      depth_from_position_ && m.position.valid && std::isfinite(m.position.z) && std::isfinite(m.position.phi);
+  if (depth_from_position_) {
+    phi_hat_ = position ? m.position.phi : 0.0;
+    zhat_ = position ? params_.d * m.position.z : 0.0;
+    xhat_ = position && std::isfinite(m.position.x) ? params_.d * m.position.x : 0.0;
+  }
+  const bool depth_measured = depth_from_position_ ? position : third_view;
+  if (step_ == Step::Epipoles && params_.depth_correction && depth_measured && (t > params_.T || arrived_) &&
       std::fabs(phi_hat_) <= params_.Th) {
     step_ = Step::Depth;
     depth_start_ = t;
@@ -230,7 +265,7 @@ const vpColVector& EpipolarSmcTask::computeControlLaw(double t, const EpipoleMea
       s_[0] = m.e.ecx;
       s_[1] = m.e.etx;
     }
-    return depthStep(third_view);
+    return depthStep(depth_measured);
   }
   if (!m.valid || !finite(m.e)) {
     law_ = Law::Hold;

@@ -298,6 +298,7 @@ std::vector<KeyDef> keyTable() {
     key("controller.pbvs_k_rho", [](auto& s) -> auto& { return s.controller.pbvs.k_rho; }, "1/s", "pbvs: distance gain k_rho of v = k_rho rho, > 0"),
     key("controller.pbvs_k_alpha", [](auto& s) -> auto& { return s.controller.pbvs.k_alpha; }, "1/s", "pbvs: bearing gain k_alpha of w = k_alpha alpha + k_beta beta, > pbvs_k_rho"),
     key("controller.pbvs_k_beta", [](auto& s) -> auto& { return s.controller.pbvs.k_beta; }, "1/s", "pbvs: goal-orientation gain k_beta of w = k_alpha alpha + k_beta beta, < 0"),
+    key("controller.depth_lateral_distance_m", [](auto& s) -> auto& { return s.controller.smc.depth_lateral_distance; }, "m", "step 2 on the resected pose (epipoles.handover: resection): the heading aims at a point this far beyond the target on its axis, so the lateral error shrinks with the depth (README, Near the goal); >= 0, 0 = off"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),

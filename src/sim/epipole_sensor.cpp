@@ -78,6 +78,7 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
   }
   m.points = &matches_;
   m.pose.valid = false;
+  m.position.valid = false;
   if (frozen_monitor_.update(matches_, pose)) {
     markFrozenImage(rec, matches_.size());
     m.valid = false;
@@ -137,6 +138,7 @@ void EpipoleSensor::applyHandover(const vision::EstimatorStats& st, control::Epi
     // so that step 1's references and step 2's e_cx(0), e_tx(0) agree with every resected measurement.
     if (!handover_->initialize(matches_).accepted()) return;
     handover_->fill(m);
+    handover_->fillPosition(m);
     m.initial.valid = false;  // zero baseline to the initial image at this frame
     rec.flags |= kFlagResection;
     rec.refusal = "";
@@ -144,7 +146,9 @@ void EpipoleSensor::applyHandover(const vision::EstimatorStats& st, control::Epi
   }
   // No parallax: refused as degenerate (not for a high residual or too few points), or rotation-only.
   const bool no_parallax = (st.degenerate && !st.too_few_points && !st.high_residual) || m.rotation_only;
-  if (!handover_->update(matches_, st.accepted() && !m.rotation_only && m.valid, no_parallax)) return;
+  const bool use = handover_->update(matches_, st.accepted() && !m.rotation_only && m.valid, no_parallax);
+  if (handover_->record().valid) handover_->fillPosition(m);  // step 2's depth, whichever measurement is used
+  if (!use) return;
   handover_->fill(m);
   rec.flags = (rec.flags & ~kFlagRotationOnly) | kFlagResection;
   rec.refusal = "";

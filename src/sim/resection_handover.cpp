@@ -73,5 +73,12 @@ void ResectionHandover::fill(control::EpipoleMeasurement& m) const {
   }
 }
 
+void ResectionHandover::fillPosition(control::EpipoleMeasurement& m) const {
+  m.position.x = pose_.x;
+  m.position.z = pose_.z;
+  m.position.phi = pose_.phi;
+  m.position.valid = std::isfinite(pose_.x) && std::isfinite(pose_.z) && std::isfinite(pose_.phi);
+}
+
 }  // namespace sim
 }  // namespace episervo

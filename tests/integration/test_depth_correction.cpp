@@ -180,3 +180,32 @@ TEST(DepthEstimated, NoiseOnePixelOverTenSeeds) {
   std::printf("estimated, sigma = 1 px, 10 seeds: worst |z| = %.4f m, |x| = %.4f m, |phi| = %.3f deg\n", worst_z,
               worst_x, worst_phi / kDeg);
 }
+
+// Step 2 on the resected pose (epipoles.handover: resection), the room at sigma = 1 px and 30 Hz: two starts of the
+// room sweep (config/sweeps/room_handover_s1.yaml, trials 66 and 25, rounded, seed 7). (0.6, -21.3, -8.6 deg) is
+// within depth_min_bearing of the target's axis: with the third view the sweep's trial stayed `depth_unobservable`,
+// 18 m short; from (-1.5, -13.9, -13.9 deg) (|x0| = 1.5 m: 1 px of e_i is 0.3 m of depth) the third view's step 2
+// stopped 19 cm short. On the resected pose both must meet the depth-corrected bounds (|x| <= 3 cm,
+// |phi| <= 0.5 deg, |z| <= 15 cm); measured: |z| <= 1.0 cm, |x| <= 1.6 cm, |phi| <= 0.03 deg.
+TEST(DepthEstimated, OnTheResectedPoseTheRoomStartsNearTheAxisConverge) {
+  const std::string path = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/default.yaml";
+  const std::string scene_path = std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml";
+  auto job = [&](const std::string& pose) {
+    const sim::Scenario sc =
+        io::loadScenario(path, {"scene=" + scene_path, "epipoles.source=estimated", "epipoles.estimator=planar",
+                                "epipoles.handover=resection", "camera.noise_px=1", "controller.depth_correction=true",
+                                "sim.duration_s=140", "sim.seed=7", "robot.initial_pose=" + pose});
+    const episervo::vision::Scene scene = io::loadScene(sc.scene);
+    Outcome o = runScenario(sc, &scene);
+    expectWithinLimits(o, sc, pose);
+    return o;
+  };
+  auto a = std::async(std::launch::async, job, "[0.6, -21.3, -8.6]");
+  auto b = std::async(std::launch::async, job, "[-1.5, -13.9, -13.9]");
+  for (const Outcome& o : {a.get(), b.get()}) {
+    EXPECT_STREQ(o.summary.depth_correction, "started");
+    EXPECT_LE(std::fabs(o.summary.final_pose.z), 0.15);
+    EXPECT_LE(std::fabs(o.summary.final_pose.x), 0.03);
+    EXPECT_LE(std::fabs(o.summary.final_pose.phi), 0.5 * kDeg);
+  }
+}

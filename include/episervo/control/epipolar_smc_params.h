@@ -42,6 +42,9 @@ struct EpipolarSmcParams : DecouplingGains {
   double Mz = 0.5;                    ///< step-2 translational gain M_z [m/s], > 0
   double depth_boundary_layer = 0.2;  ///< delta_z, boundary layer of s_z as a depth [m], > 0: Phi_z = |b_z| delta_z
   double depth_min_bearing = 0.05;    ///< |atan(e_tx(0)/alpha)| below this: depth unobservable [rad], in (0, pi/2)
+  /// Step 2 on a scaled pose (EpipolarSmcTask): the heading aims at a point this far beyond the target, L [m]:
+  /// phi_r = atan(x_hat / (|z_hat| + L)) min(1, 4 |z_hat| / L), the lateral error shrinks with the depth; >= 0, 0: off.
+  double depth_lateral_distance = 2.0;
   /// Field of view (README, "Keeping the scene in view"). false: the paper's references (18) and laws.
   /// true: the FOV-aware references (EpipoleReferenceTrajectory::fovAware()) and the FOV guard:
   /// whenever |e_cx| >= ecx_max, no component of the command moves e_cx outwards.

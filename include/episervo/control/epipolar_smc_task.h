@@ -55,6 +55,16 @@
 /// (initial, current) given in EpipoleMeasurement::initial. When the initial pose is on the target's
 /// axis (|atan(e_tx(0)/alpha)| < depth_min_bearing) the third view carries no depth information:
 /// step 2 never starts (Step::DepthUnobservable) and step 1's terminal behaviour is kept.
+///
+/// Step 2 on a measured pose: when the initial measurement carries a scaled pose
+/// (EpipoleMeasurement::position, the near-goal hand-over's resected camera in units of d0), step 2
+/// drives that depth itself to zero: \f$\hat z = d_e z\f$ (the believed scale),
+/// \f$v = -M_z\,\mathrm{sat}(\hat z/\Phi_p)\f$, \f$\Phi_p = \max(\delta_z, 2 M_z \Delta t)\f$, and the
+/// heading is the measured one, steered towards the target's axis: \f$\omega = -N\,\mathrm{sat}(\alpha_{x,e}
+/// \tan(\hat\phi - \phi_r)/\Phi)\f$, \f$\phi_r = \arctan(\hat x\,\mathrm{sign}(-\hat z)/(|\hat z| + L))
+/// \min(1, 4|\hat z|/L)\f$ with \f$\hat x = d_e x\f$ and L = `depth_lateral_distance` (by (4), aiming at a point L
+/// beyond the target shrinks x in proportion to |z| + L; the ramp over the last L/4 brings the heading back to 0). It
+/// needs no parallax to the initial view, so it is observable on the target's axis too; a frame without a pose holds.
 
 #include <limits>
 
@@ -137,6 +147,14 @@ public:
   /// starts with |phi_hat| <= T_h, so the rotation is proportional (gain N / T_h) in that band: it
   /// filters the heading's measurement noise instead of switching on it.
   double depthHeadingBoundaryLayer() const;
+  /// Step 2 runs on the measured scaled pose (the initial measurement had one), not on the third view.
+  bool depthFromPosition() const { return depth_from_position_; }
+  /// Step 2 on the scaled pose: the boundary layer of the depth d_e z [m], max(delta_z, 2 M_z dt).
+  double depthPositionLayer() const;
+  /// Step 2 on the scaled pose: the last depth d_e z [m] (0 outside step 2 or without a pose).
+  double getMeasuredDepth() const { return zhat_; }
+  /// Step 2 on the scaled pose: the heading reference phi_r [rad] for the lateral position d_e x and depth d_e z [m].
+  double lateralHeadingReference(double xhat, double zhat) const;
 
 private:
   EpipolarSmcParams params_;
@@ -167,12 +185,15 @@ private:
   /// w - k sin(phi - psi) v / d with k > 0 (k = 1 for the target centre, 1/2 for the axis point).
   void guardAngle(double angle, double max_angle, robot::Twist& u);
   // Step 2 (depth correction).
-  /// Step 2's command from this step's phi_hat_ and sz_ (set by computeControlLaw); \p third_view:
-  /// the third view was valid and finite (else hold).
-  const vpColVector& depthStep(bool third_view);
+  /// Step 2's command from this step's phi_hat_ and sz_ or zhat_ (set by computeControlLaw); \p measured:
+  /// its measurement (the third view, or the scaled pose) was valid and finite (else hold).
+  const vpColVector& depthStep(bool measured);
   double ecx0_ = 0.0, etx0_ = 0.0;  ///< measured e(0) [px]
   double depth_start_ = -1.0;
   double phi_hat_ = 0.0, sz_ = 0.0;
+  bool depth_from_position_ = false;  ///< step 2 on EpipoleMeasurement::position
+  double zhat_ = 0.0;                 ///< d_e z of the scaled pose [m]
+  double xhat_ = 0.0;                 ///< d_e x of the scaled pose [m]
   Step step_ = Step::Epipoles;
 };
 

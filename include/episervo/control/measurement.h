@@ -33,6 +33,16 @@ struct RelativePose {
   double distance_m = 0.0;
 };
 
+/// The current camera's pose relative to the target camera, up to one unknown scale (the near-goal hand-over's
+/// resected pose, sim/resection_handover.h: x, z in units of the initial distance d0). Step 2 then drives the
+/// measured depth itself to zero (control/epipolar_smc_task.h), which needs no parallax to the initial view.
+struct ScaledPose {
+  double x = 0.0;      ///< lateral position [scale units]
+  double z = 0.0;      ///< longitudinal position [scale units]; 0 at the target
+  double phi = 0.0;    ///< heading [rad]
+  bool valid = false;  ///< false: not measured or refused
+};
+
 /// One measurement, as a controller receives it.
 struct EpipoleMeasurement {
   geometry::Epipoles e;     ///< [px] relative to the principal point
@@ -60,6 +70,9 @@ struct EpipoleMeasurement {
   /// measurement held between frames gives a command held between frames (sampled-data control at
   /// the camera rate) instead of a sawtooth driven by the references' motion.
   double time_s = -1.0;
+  /// The scaled pose (sources that measure it; the estimated source with `epipoles.handover: resection`, at
+  /// every frame whose resection is accepted, whether or not the hand-over is active).
+  ScaledPose position;
 };
 
 }  // namespace control

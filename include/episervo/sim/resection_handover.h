@@ -54,6 +54,8 @@ public:
   /// The measurement from the last accepted resected pose (or, after initialize(), from C0): the epipoles (5), the
   /// branch of the pose (unfiltered), and the third view when enabled.
   void fill(control::EpipoleMeasurement& m) const;
+  /// The last accepted resected pose (or C0) as the measurement's scaled pose (units of d0), for step 2.
+  void fillPosition(control::EpipoleMeasurement& m) const;
 
   const HandoverRecord& record() const { return record_; }
   const vision::Reconstruction& reconstruction() const { return scene_; }

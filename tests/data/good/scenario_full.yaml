@@ -63,6 +63,7 @@ controller:
   pbvs_k_rho: 0.25
   pbvs_k_alpha: 0.6
   pbvs_k_beta: -0.12
+  depth_lateral_distance_m: 1.5   # step 2 on the resected pose: aim L beyond the target
 sim:
   dt_s: 0.02
   duration_s: 90

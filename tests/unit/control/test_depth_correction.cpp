@@ -256,3 +256,82 @@ TEST(DepthStep, ParametersAreValidated) {
   EXPECT_STREQ(ctl::toString(ctl::Step::DepthUnobservable), "depth_unobservable");
   EXPECT_STREQ(ctl::toString(ctl::Law::Depth), "depth");
 }
+
+namespace {
+// The measurement of a source that also gives the scaled pose (the resected camera, in units of d0).
+ctl::EpipoleMeasurement measureWithPose(const geo::Pose2& pose, const geo::Pose2& initial, double d0) {
+  ctl::EpipoleMeasurement m = measure(pose, initial);
+  m.position.x = pose.x / d0;
+  m.position.z = pose.z / d0;
+  m.position.phi = pose.phi;
+  m.position.valid = true;
+  return m;
+}
+}  // namespace
+
+// Step 2 on a scaled pose (the hand-over's resected camera): the depth is measured, so a start on the target's axis
+// (where e_i carries no depth, b_z = 0) is observable; v = -M_z sat(d_e z / Phi_p); a frame without a pose holds.
+TEST(DepthStep, OnAScaledPoseTheDepthIsObservableOnTheAxis) {
+  ctl::EpipolarSmcParams p;
+  p.depth_correction = true;
+  const double d0 = 15.0;
+  const geo::Pose2 c0{0.5, -15.0, 0.0};  // unobservable from the third view (UnobservableStartKeepsStepOne)
+  ctl::EpipolarSmcTask task(p);
+  task.initialize(measureWithPose(c0, c0, d0));
+  EXPECT_TRUE(task.depthFromPosition());
+  EXPECT_EQ(task.getStep(), ctl::Step::Epipoles);
+  task.computeControlLaw(110.0, measureWithPose({0.0, -3.0, 0.0}, c0, d0));
+  EXPECT_EQ(task.getStep(), ctl::Step::Depth);
+  EXPECT_DOUBLE_EQ(task.getCommand()[0], p.Mz);  // 3 m short (2.4 m at the believed d = 12 m): saturated, forward
+  EXPECT_DOUBLE_EQ(task.getMeasuredDepth(), p.d * (-3.0 / d0));
+  // Inside the layer the command is proportional: 5 cm short at d0 = d_e.
+  task.computeControlLaw(111.0, measureWithPose({0.0, -0.05 * d0 / p.d, 0.0}, c0, d0));
+  EXPECT_NEAR(task.getCommand()[0], p.Mz * 0.05 / task.depthPositionLayer(), 1e-12);
+  task.computeControlLaw(112.0, measureWithPose({0.0, 1.0, 0.0}, c0, d0));
+  EXPECT_DOUBLE_EQ(task.getCommand()[0], -p.Mz);  // past the target: backward
+  ctl::EpipoleMeasurement none = measureWithPose({0.0, -1.0, 0.0}, c0, d0);
+  none.position.valid = false;
+  const vpColVector& h = task.computeControlLaw(113.0, none);
+  EXPECT_EQ(task.getLaw(), ctl::Law::Hold);
+  EXPECT_EQ(h[0], 0.0);
+  EXPECT_EQ(h[1], 0.0);
+  // Without a pose at t = 0 the third view decides, as before.
+  ctl::EpipolarSmcTask third(p);
+  third.initialize(measure(c0, c0));
+  EXPECT_FALSE(third.depthFromPosition());
+  EXPECT_EQ(third.getStep(), ctl::Step::DepthUnobservable);
+}
+
+// The lateral steering of step 2 on a scaled pose, in closed loop on the unicycle (4) with the true pose measured
+// (d0 = d_e): from 4 cm off the axis at 10 m, heading 0. Without steering (L = 0) x is kept (x' = -v sin(phi) = 0);
+// with L = 2 m the robot heads for the point L beyond the target, x ~ (|z| + L) until the ramp: at most
+// 4 cm (0.5 + 2) / (10 + 2) = 0.83 cm is left, and the ramp brings phi back to 0 at the target.
+TEST(DepthStep, OnAScaledPoseTheLateralErrorShrinksWithTheDepth) {
+  for (double L : {0.0, 2.0}) {
+    ctl::EpipolarSmcParams p;
+    p.depth_correction = true;
+    p.depth_lateral_distance = L;
+    const double d0 = p.d;
+    const geo::Pose2 c0{-3.0, -20.0, -12.0 * kDeg};
+    ctl::EpipolarSmcTask task(p);
+    task.initialize(measureWithPose(c0, c0, d0));
+    geo::Pose2 pose{0.04, -10.0, 0.0};
+    double max_phi = 0.0;
+    for (int k = 0; k < 6000; ++k) {  // 60 s from t = T: 10 m at M_z = 0.5 m/s takes 20 s, then the layer
+      const vpColVector& u = task.computeControlLaw(p.T + 1.0 + k * p.control_period, measureWithPose(pose, c0, d0));
+      ASSERT_EQ(task.getStep(), ctl::Step::Depth);
+      pose = episervo::robot::integrate(pose, {u[0], u[1]}, p.control_period);
+      max_phi = std::max(max_phi, std::fabs(pose.phi));
+    }
+    EXPECT_LT(std::fabs(pose.z), 1e-3) << L;  // the layer's time constant Phi_p / M_z = 0.4 s, 40 s of it
+    EXPECT_LT(std::fabs(pose.phi), 0.05 * kDeg) << L;
+    if (L == 0.0) {
+      EXPECT_NEAR(pose.x, 0.04, 1e-9);
+      EXPECT_EQ(max_phi, 0.0);
+    } else {
+      EXPECT_LT(std::fabs(pose.x), 0.04 * (0.25 * L + L) / (10.0 + L)) << L;
+      EXPECT_GT(pose.x, -1e-3);                 // no overshoot across the axis
+      EXPECT_LT(max_phi, std::atan(0.04 / L));  // the aim's angle, at most x / L
+    }
+  }
+}

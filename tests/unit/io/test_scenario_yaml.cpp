@@ -94,6 +94,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.pbvs.k_rho, b.controller.pbvs.k_rho);
   EXPECT_EQ(a.controller.pbvs.k_alpha, b.controller.pbvs.k_alpha);
   EXPECT_EQ(a.controller.pbvs.k_beta, b.controller.pbvs.k_beta);
+  EXPECT_EQ(a.controller.smc.depth_lateral_distance, b.controller.smc.depth_lateral_distance);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_ratio, b.epipoles.estimator.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_px, b.epipoles.estimator.min_parallax_px);
@@ -374,7 +375,7 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
   // name, scene + robot 6 + camera 6 + epipoles 15 + controller 31 (3 of them pbvs) + sim 8 + output 5 + faults 11
-  EXPECT_EQ(docs.size(), 84u);
+  EXPECT_EQ(docs.size(), 85u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
