@@ -1,5 +1,6 @@
 // Cost of the planar-motion estimator: the pure solvers (planar_fundamental.h) and the whole
-// EpipoleEstimator::estimate per frame, next to fm_8point, on the room scene.
+// EpipoleEstimator::estimate per frame, next to fm_8point, on the room scene; and the near-goal hand-over's
+// reconstruction (once per run) and resection (per frame), vision/planar_reconstruction.h.
 //
 //   build/tests/bench/bench_planar [--benchmark_filter=Ransac]
 //
@@ -14,11 +15,12 @@
 
 #include "../unit/vision/scene_landmarks.h"
 #include "../unit/vision/vision_fixtures.h"
-#include "episervo/geometry/epipoles.h"
 #include "episervo/common/random.h"
+#include "episervo/geometry/epipoles.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
 #include "episervo/vision/planar_fundamental.h"
+#include "episervo/vision/planar_reconstruction.h"
 
 namespace ev = episervo::vision;
 namespace eg = episervo::geometry;
@@ -136,6 +138,81 @@ BENCHMARK_CAPTURE(BM_Estimate, Planar, "planar")->Arg(0)->Unit(benchmark::kMicro
 BENCHMARK_CAPTURE(BM_Estimate, PlanarRansac, "planar_ransac")->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Estimate, Fm8Point, "fm_8point")->Arg(0)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Estimate, UsacAccurate, "usac_accurate")->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+// The near-goal hand-over's cost (sim/resection_handover.h): the reconstruction of (initial, target) once per run,
+// and the resection of the current camera per frame, on the room from the Fig. 2 start (-3, -8, -30 deg) reached
+// 0.2-3 m from the target (z in [-3, -0.2] m, x in [-0.1, 0.1] m, phi within 5 deg), sigma = 1 px on every image;
+// warm start 1 cm and 0.5 deg off the true pose (the last accepted pose, a frame earlier). state.range(0) = outlier
+// percentage of the current points.
+struct ResectionRig {
+  ev::CameraModel camera = ev::testing::paperCamera();
+  ev::Scene scene;
+  ev::Correspondences initial_pair;
+  std::vector<ev::Correspondences> frames;
+  std::vector<eg::Pose2> poses;
+  double d0 = 0.0;
+  explicit ResectionRig(int outlier_percent) {
+    for (const auto& p : ev::testing::defaultSceneLandmarks())
+      scene.landmarks.push_back({{p[0], p[1], p[2]}, {1, 0, 0}});
+    episervo::common::Random rng(7, static_cast<std::uint64_t>(outlier_percent));
+    ev::ImagePoints target_image, image;
+    ev::projectLandmarks(scene, eg::Pose2{}, camera, target_image);
+    const eg::Pose2 start{-3.0, -8.0, -30.0 * kDeg};
+    d0 = std::hypot(start.x, start.z);
+    ev::projectLandmarks(scene, start, camera, image);
+    ev::matchCorrespondences(image, target_image, initial_pair);
+    ev::addPixelNoise(initial_pair.target, 1.0, rng);
+    ev::addPixelNoise(initial_pair.current, 1.0, rng);
+    for (int k = 0; k < 16; ++k) {
+      const eg::Pose2 pose{rng.uniform(-0.1, 0.1), rng.uniform(-3.0, -0.2), rng.uniform(-5.0, 5.0) * kDeg};
+      ev::projectLandmarks(scene, pose, camera, image);
+      ev::Correspondences f;
+      ev::matchCorrespondences(image, target_image, f);
+      ev::corruptCurrentPoints(f, {1.0, outlier_percent / 100.0}, camera, rng);
+      frames.push_back(f);
+      poses.push_back(pose);
+    }
+  }
+};
+
+void BM_Reconstruction(benchmark::State& state) {
+  const ResectionRig rig(0);
+  ev::ReconstructionOptions options;
+  ev::Reconstruction out;
+  double points = 0.0;
+  for (auto _ : state) {
+    points = static_cast<double>(ev::reconstructPlanar(rig.initial_pair, rig.camera, options, out).triangulated);
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = points;
+}
+BENCHMARK(BM_Reconstruction)->Unit(benchmark::kMicrosecond);
+
+void BM_Resection(benchmark::State& state) {
+  const ResectionRig rig(static_cast<int>(state.range(0)));
+  ev::Reconstruction scene;
+  if (!ev::reconstructPlanar(rig.initial_pair, rig.camera, ev::ReconstructionOptions{}, scene).accepted()) {
+    state.SkipWithError("reconstruction refused");
+    return;
+  }
+  ev::PlanarResection resection;
+  const ev::ResectionOptions options;
+  std::size_t i = 0;
+  double accepted = 0.0, calls = 0.0, points = 0.0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % rig.frames.size();
+    eg::Pose2 pose{(rig.poses[k].x + 0.01) / rig.d0, (rig.poses[k].z + 0.01) / rig.d0, rig.poses[k].phi + 0.5 * kDeg};
+    const ev::ResectionStats st =
+        resection.resect(scene, rig.frames[k].ids, rig.frames[k].current, rig.camera, options, pose);
+    accepted += st.accepted();
+    calls += 1.0;
+    points += static_cast<double>(rig.frames[k].size());
+    benchmark::ClobberMemory();
+  }
+  state.counters["points"] = points / calls;
+  state.counters["accepted"] = accepted / calls;
+}
+BENCHMARK(BM_Resection)->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
