@@ -307,6 +307,7 @@ std::vector<KeyDef> keyTable() {
     key("controller.two_step_kc", [](auto& s) -> auto& { return s.controller.two_step.kc; }, "1/s", "two_step: step 1's tracking gain of e_cx, > 0"),
     key("controller.two_step_tol_px", [](auto& s) -> auto& { return s.controller.two_step.tol_px; }, "px", "two_step: step 1 ends when |e_cx| and |e_tx| are within this, > 0"),
     key("controller.two_step_lambda_z", [](auto& s) -> auto& { return s.controller.two_step.lambda_z; }, "1/s", "two_step: step 2's gain of the translation on the image-point error, > 0"),
+    key("controller.depth_lateral_distance_m", [](auto& s) -> auto& { return s.controller.smc.depth_lateral_distance; }, "m", "step 2 on the resected pose (epipoles.handover: resection): the heading aims at a point this far beyond the target on its axis, so the lateral error shrinks with the depth (README, Near the goal); >= 0, 0 = off"),
 
     key("sim.dt_s", [](auto& s) -> auto& { return s.sim.dt_s; }, "s", "control period, > 0 and <= sim.duration_s"),
     key("sim.duration_s", [](auto& s) -> auto& { return s.sim.duration_s; }, "s", "run length, > 0"),

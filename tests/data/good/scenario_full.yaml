@@ -72,6 +72,7 @@ controller:
   two_step_kc: 1.2
   two_step_tol_px: 1.5
   two_step_lambda_z: 0.4
+  depth_lateral_distance_m: 1.5   # step 2 on the resected pose: aim L beyond the target
 sim:
   dt_s: 0.02
   duration_s: 90

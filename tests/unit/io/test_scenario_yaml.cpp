@@ -103,6 +103,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.controller.two_step.kc, b.controller.two_step.kc);
   EXPECT_EQ(a.controller.two_step.tol_px, b.controller.two_step.tol_px);
   EXPECT_EQ(a.controller.two_step.lambda_z, b.controller.two_step.lambda_z);
+  EXPECT_EQ(a.controller.smc.depth_lateral_distance, b.controller.smc.depth_lateral_distance);
   EXPECT_EQ(a.epipoles.degenerate_frames_to_stop, b.epipoles.degenerate_frames_to_stop);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_ratio, b.epipoles.estimator.min_parallax_ratio);
   EXPECT_EQ(a.epipoles.estimator.min_parallax_px, b.epipoles.estimator.min_parallax_px);
@@ -382,9 +383,9 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 40 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
+  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 41 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
   // output 5 + faults 11
-  EXPECT_EQ(docs.size(), 93u);
+  EXPECT_EQ(docs.size(), 94u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
