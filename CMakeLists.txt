@@ -13,7 +13,7 @@ option(EPISERVO_BUILD_TESTS "Build the gtest suites" ${PROJECT_IS_TOP_LEVEL})
 option(EPISERVO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(VISP REQUIRED COMPONENTS visp_core visp_io)
-find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio features2d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -9,7 +9,8 @@ target_sources(episervo_app PRIVATE
   reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp reproduce_index.cpp
   keys_command.cpp plot_command.cpp
   plots.cpp gnuplot.cpp
-  run_images.cpp video_file.cpp run_page.cpp)
+  run_images.cpp video_file.cpp run_page.cpp
+  feature_camera.cpp)
 target_compile_definitions(episervo_app PRIVATE
   EPISERVO_PLOT_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/src/scripts"
   EPISERVO_REPRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/feature_camera.h"
 #include "episervo/app/interrupt.h"
 #include "episervo/app/plots.h"
 #include "episervo/app/progress.h"
@@ -29,7 +30,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 /// The simulation alone: no folder, no products (a sweep trial without --keep-runs). wall_time_s: the
 /// loop alone (Simulation::run), as in runToFolder().
 RunResult runWithoutFolder(const sim::Scenario& scenario, const vision::Scene& scene) {
-  sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
+  sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene, renderedFeatureCameras());
   RunResult result;
   const auto start = std::chrono::steady_clock::now();
   result.summary = simulation.run([](const sim::StepRecord&) { throwIfInterrupted(); });
@@ -45,7 +46,7 @@ RunResult runToFolder(const sim::Scenario& scenario, const vision::Scene& scene,
   AtomicOutputDir dir(out_dir, "run");
   io::saveScenario(scenario, dir.file("config.resolved.yaml"));
 
-  sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene);
+  sim::Simulation simulation(scenario, scenario.scene.empty() ? nullptr : &scene, renderedFeatureCameras());
   std::unique_ptr<RunImageWriter> images;  // output.images: images/, composites, video.mp4, index.html
   std::unique_ptr<RunPage> page;
   if (products.images && scenario.output.images != sim::OutputConfig::Images::Off) {

@@ -12,16 +12,66 @@ namespace episervo {
 namespace io {
 
 const std::vector<std::string>& logColumns() {
-  static const std::vector<std::string> columns = {
-      "step", "t_s", "x_m", "z_m", "phi_rad", "ecx_px", "etx_px", "ecx_ref_px", "etx_ref_px",
-      "v_mps", "w_radps", "law", "valid", "ecx_true_px", "etx_true_px", "ecx_ref_dot_pxps",
-      "etx_ref_dot_pxps", "sc_px", "st_px", "psi_rad", "phi_minus_psi_rad", "v_cmd_mps", "w_cmd_radps",
-      "frame", "points", "inliers", "sampson_rms_px", "parallax_ratio", "flags", "refusal",
-      "faults", "fault",
-      "servo_step", "ei_px", "eip_px", "ei_true_px", "eip_true_px", "sz_depth_px", "phi_hat_rad",
-      "initial_valid", "initial_inliers", "initial_refusal", "v_drive_mps", "w_drive_radps", "visible",
-      "handover", "resection_inliers", "resection_rms_px", "resection_x", "resection_z", "resection_phi_rad",
-      "resection_refusal", "held_s"};
+  static const std::vector<std::string> columns = {"step",
+                                                   "t_s",
+                                                   "x_m",
+                                                   "z_m",
+                                                   "phi_rad",
+                                                   "ecx_px",
+                                                   "etx_px",
+                                                   "ecx_ref_px",
+                                                   "etx_ref_px",
+                                                   "v_mps",
+                                                   "w_radps",
+                                                   "law",
+                                                   "valid",
+                                                   "ecx_true_px",
+                                                   "etx_true_px",
+                                                   "ecx_ref_dot_pxps",
+                                                   "etx_ref_dot_pxps",
+                                                   "sc_px",
+                                                   "st_px",
+                                                   "psi_rad",
+                                                   "phi_minus_psi_rad",
+                                                   "v_cmd_mps",
+                                                   "w_cmd_radps",
+                                                   "frame",
+                                                   "points",
+                                                   "inliers",
+                                                   "sampson_rms_px",
+                                                   "parallax_ratio",
+                                                   "flags",
+                                                   "refusal",
+                                                   "faults",
+                                                   "fault",
+                                                   "servo_step",
+                                                   "ei_px",
+                                                   "eip_px",
+                                                   "ei_true_px",
+                                                   "eip_true_px",
+                                                   "sz_depth_px",
+                                                   "phi_hat_rad",
+                                                   "initial_valid",
+                                                   "initial_inliers",
+                                                   "initial_refusal",
+                                                   "v_drive_mps",
+                                                   "w_drive_radps",
+                                                   "visible",
+                                                   "handover",
+                                                   "resection_inliers",
+                                                   "resection_rms_px",
+                                                   "resection_x",
+                                                   "resection_z",
+                                                   "resection_phi_rad",
+                                                   "resection_refusal",
+                                                   "held_s",
+                                                   "true_inlier_share",
+                                                   "features",
+                                                   "matches",
+                                                   "render_ms",
+                                                   "detect_ms",
+                                                   "match_ms",
+                                                   "estimate_ms"};
   return columns;
 }
 
@@ -123,6 +173,13 @@ void LogWriter::write(const sim::StepRecord& r) {
   p = put(p, end, h.pose.phi);
   p = put(p, h.refusal ? h.refusal : "");
   p = put(p, end, r.held_s);
+  p = put(p, end, r.estimate.true_inlier_share);
+  p = put(p, end, static_cast<long>(r.estimate.features));
+  p = put(p, end, static_cast<long>(r.estimate.matches));
+  p = put(p, end, r.estimate.render_ms);
+  p = put(p, end, r.estimate.detect_ms);
+  p = put(p, end, r.estimate.match_ms);
+  p = put(p, end, r.estimate.estimate_ms);
   p[-1] = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(p - line), file_);
 }

@@ -35,7 +35,14 @@ using sim::Scenario;
 
 std::vector<std::pair<std::string, sim::EpipolesConfig::Source>> enumNames(sim::EpipolesConfig::Source) {
   using S = sim::EpipolesConfig::Source;
-  return {{"analytic", S::Analytic}, {"estimated", S::Estimated}};
+  return {{"analytic", S::Analytic}, {"estimated", S::Estimated}, {"images", S::Images}};
+}
+
+std::vector<std::pair<std::string, vision::FeatureDetector>> enumNames(vision::FeatureDetector) {
+  using D = vision::FeatureDetector;
+  std::vector<std::pair<std::string, vision::FeatureDetector>> names;
+  for (const D d : {D::Orb, D::Akaze, D::Sift}) names.emplace_back(vision::toString(d), d);
+  return names;
 }
 
 std::vector<std::pair<std::string, control::Switching>> enumNames(control::Switching) {
@@ -229,6 +236,7 @@ using Images = sim::OutputConfig::Images;
 using Switching = control::Switching;
 using Handover = sim::EpipolesConfig::Handover;
 using ImageFormat = sim::OutputConfig::ImageFormat;
+using Detector = vision::FeatureDetector;
 
 /// Every scenario key, grouped by section (a section's keys must be contiguous).
 std::vector<KeyDef> keyTable() {
@@ -251,7 +259,7 @@ std::vector<KeyDef> keyTable() {
     key("camera.outlier_ratio", [](auto& s) -> auto& { return s.camera.noise.outlier_ratio; }, "1", "fraction of correspondences replaced by random image points, in [0, 1)"),
     key("camera.rate_hz", [](auto& s) -> auto& { return s.camera.rate_hz; }, "Hz", "camera frame rate; estimated epipoles are refreshed at this rate"),
 
-    key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5)"),
+    key("epipoles.source", [](auto& s) -> auto& { return s.epipoles.source; }, "-", "where the epipoles come from: " + choices<Source>() + " (analytic: eq. 5; estimated, the landmarks projected and matched by id; images, features detected in the rendered images and matched: README, Pixels in the loop)"),
     estimatorKey("epipoles.estimator", [](auto& s) -> auto& { return s.epipoles.estimator.method; }, "-", "estimator of estimated epipoles: "),
     key("epipoles.ransac_threshold_px", [](auto& s) -> auto& { return s.epipoles.estimator.ransac_threshold_px; }, "px", "inlier threshold of robust estimators (planar_ransac: Sampson distance), ~3 sigma, > 0"),
     key("epipoles.confidence", [](auto& s) -> auto& { return s.epipoles.estimator.confidence; }, "1", "RANSAC confidence, in (0, 1)"),
@@ -325,6 +333,10 @@ std::vector<KeyDef> keyTable() {
     key("faults.outlier_burst_ratio", [](auto& s) -> auto& { return s.faults.outlier_burst_ratio; }, "1", "fraction of the correspondences replaced by random points during the burst, in [0, 1)"),
     key("faults.nan_at_s", [](auto& s) -> auto& { return s.faults.nan_at_s; }, "s", "the first frame at or after this time has e_cx = NaN; negative: never"),
     key("faults.period_jitter_s", [](auto& s) -> auto& { return s.faults.period_jitter_s; }, "s", "uniform jitter [-J, J) of each frame's due time; in [0, 0.5 / camera.rate_hz)"),
+
+    key("features.detector", [](auto& s) -> auto& { return s.features.detector; }, "-", "epipoles.source: images: feature detector and descriptor (OpenCV): " + choices<Detector>() + " (README, Pixels in the loop)"),
+    key("features.max_features", [](auto& s) -> auto& { return s.features.max_features; }, "1", "at most this many features per image, the strongest, >= 8"),
+    key("features.ratio", [](auto& s) -> auto& { return s.features.ratio; }, "1", "Lowe's ratio test of the matches: nearest descriptor distance < ratio x the second nearest (then cross-checked), in (0, 1]"),
   };
   // clang-format on
 }

@@ -251,10 +251,11 @@ vision::Scene loadScenarioScene(const sim::Scenario& scenario, const KeyOrigins&
                                 const std::string& scenario_path) {
   const bool estimated = scenario.epipoles.source == sim::EpipolesConfig::Source::Estimated;
   if (scenario.scene.empty()) {
-    if (!estimated) return vision::Scene{};
+    if (!scenario.estimatedEpipoles()) return vision::Scene{};
     const auto it = origins.find("epipoles.source");
-    throw InputError(it != origins.end() ? it->second.file : scenario_path, it != origins.end() ? it->second.line : 0,
-                     "scene", "epipoles.source: estimated needs a scene file (key `scene`)");
+    throw InputError(
+        it != origins.end() ? it->second.file : scenario_path, it != origins.end() ? it->second.line : 0, "scene",
+        std::string("epipoles.source: ") + (estimated ? "estimated" : "images") + " needs a scene file (key `scene`)");
   }
   vision::Scene scene = loadScene(scenario.scene);
   if (estimated) validateSceneForEstimation(scene, scenario.scene);

@@ -64,6 +64,23 @@ std::string summaryJson(const sim::RunSummary& s, double wall_time_s) {
   for (int i = 0; i < sim::kFaultKinds; ++i) faults[sim::faultKindName(i)] = s.faults.by_kind[i];
   faults["frozen_image_refused"] = s.faults.frozen_image_refused;
   j["faults"] = faults;
+  if (s.pixels.frames > 0) {
+    const sim::RunSummary::Pixels& p = s.pixels;
+    nlohmann::ordered_json px;
+    px["frames"] = p.frames;
+    px["features_mean"] = p.features;
+    px["matches_mean"] = p.matches;
+    px["inliers_mean"] = p.inliers;
+    px["true_inlier_share_mean"] =
+        p.true_inlier_share >= 0.0 ? nlohmann::ordered_json(p.true_inlier_share) : nlohmann::ordered_json();
+    px["render_ms_mean"] = p.render_ms;
+    px["detect_ms_mean"] = p.detect_ms;
+    px["match_ms_mean"] = p.match_ms;
+    px["estimate_ms_mean"] = p.estimate_ms;
+    j["pixels"] = px;
+  } else {
+    j["pixels"] = nullptr;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -7,13 +7,14 @@
 // The OSMesa* functions themselves exist only in libOSMesa, so they are safe to call by name.
 #include "episervo/render/osmesa_renderer.h"
 
-#include <GL/osmesa.h>  // includes GL/gl.h
 #include <GL/glext.h>
+#include <GL/osmesa.h>  // includes GL/gl.h
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -30,13 +31,13 @@ namespace {
 
 static_assert(sizeof(vpRGBa) == 4, "vpRGBa must be 4 packed bytes (R, G, B, A)");
 
-#define EPISERVO_GL_FUNCTIONS(X)                                                                  \
-  X(glGetString) X(glGetError) X(glGetFloatv) X(glViewport) X(glClearColor) X(glClear)             \
-  X(glColorMask) X(glEnable) X(glDisable) X(glDepthFunc) X(glMatrixMode) X(glLoadMatrixd)          \
-  X(glLoadIdentity) X(glBegin) X(glEnd) X(glVertex3d) X(glTexCoord2d) X(glColor3d) X(glColor3ub)   \
-  X(glGenTextures) X(glBindTexture) X(glTexImage2D) X(glTexParameteri) X(glTexParameterf)          \
-  X(glPixelStorei) X(glFinish) X(glTexEnvi) X(glShadeModel) X(glGenLists) X(glNewList)             \
-  X(glEndList) X(glCallList) X(glHint)
+#define EPISERVO_GL_FUNCTIONS(X)                                                                                \
+  X(glGetString)                                                                                                \
+  X(glGetError) X(glGetFloatv) X(glViewport) X(glClearColor) X(glClear) X(glColorMask) X(glEnable) X(glDisable) \
+      X(glDepthFunc) X(glMatrixMode) X(glLoadMatrixd) X(glLoadIdentity) X(glBegin) X(glEnd) X(glVertex3d)       \
+          X(glTexCoord2d) X(glColor3d) X(glColor3ub) X(glGenTextures) X(glBindTexture) X(glTexImage2D)          \
+              X(glTexParameteri) X(glTexParameterf) X(glPixelStorei) X(glFinish) X(glTexEnvi) X(glShadeModel)   \
+                  X(glGenLists) X(glNewList) X(glEndList) X(glCallList) X(glHint) X(glReadPixels)
 
 /// The GL functions used, loaded from OSMesa (see the top of this file).
 struct GlApi {
@@ -169,6 +170,8 @@ struct OsmesaRenderer::Impl {
   float anisotropy = 1.0f;
   std::array<double, 16> projection{};
   vpRGBa background;
+  bool rendered = false;
+  std::vector<float> depth;  // window depths of the last render, GL rows (bottom-up)
 
   ~Impl() {
     if (context != nullptr) {
@@ -371,6 +374,32 @@ struct OsmesaRenderer::Impl {
       throw std::runtime_error(msg.str());
     }
     std::memcpy(static_cast<void*>(image.bitmap), buffer.data(), buffer.size() * sizeof(std::uint32_t));
+    rendered = true;
+  }
+
+  bool readDepth(vpImage<float>& out) {
+    if (!rendered) return false;
+    makeCurrent();
+    depth.resize(std::size_t(width) * height);
+    gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.glReadPixels(0, 0, static_cast<GLsizei>(width), static_cast<GLsizei>(height), GL_DEPTH_COMPONENT, GL_FLOAT,
+                    depth.data());
+    const GLenum error = gl.glGetError();
+    if (error != GL_NO_ERROR) {
+      std::ostringstream msg;
+      msg << "OsmesaRenderer: GL error 0x" << std::hex << error << " reading the depth buffer";
+      throw std::runtime_error(msg.str());
+    }
+    const double n = options.near_m, f = options.far_m;
+    for (unsigned int i = 0; i < height; ++i) {
+      const float* row = depth.data() + std::size_t(height - 1 - i) * width;  // GL rows are bottom-up
+      for (unsigned int j = 0; j < width; ++j) {
+        const double d = row[j];
+        out[i][j] = d >= 1.0 ? std::numeric_limits<float>::infinity()
+                             : static_cast<float>(2.0 * f * n / ((f + n) - (2.0 * d - 1.0) * (f - n)));
+      }
+    }
+    return true;
   }
 };
 
@@ -413,6 +442,8 @@ const vpCameraParameters& OsmesaRenderer::camera() const { return impl_->camera;
 const OsmesaRendererOptions& OsmesaRenderer::options() const { return impl_->options; }
 
 void OsmesaRenderer::doRender(const vpHomogeneousMatrix& cMw, vpImage<vpRGBa>& image) { impl_->draw(cMw, image); }
+
+bool OsmesaRenderer::doReadDepth(vpImage<float>& depth_m) { return impl_->readDepth(depth_m); }
 
 }  // namespace render
 }  // namespace episervo

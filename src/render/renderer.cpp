@@ -5,6 +5,7 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace episervo {
 namespace render {
@@ -64,6 +65,15 @@ vpImage<vpRGBa> Renderer::render(const geometry::Pose2& pose) {
   render(pose, image);
   return image;
 }
+
+bool Renderer::readDepth(vpImage<float>& depth_m) {
+  vpImage<float> out(height_, width_);
+  if (!doReadDepth(out)) return false;
+  depth_m = std::move(out);
+  return true;
+}
+
+bool Renderer::doReadDepth(vpImage<float>& /*depth_m*/) { return false; }
 
 NullRenderer::NullRenderer(unsigned int width, unsigned int height, const vision::Color& background)
     : Renderer(width, height), background_(toRGBa(background)) {}

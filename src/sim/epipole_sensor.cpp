@@ -1,10 +1,10 @@
 #include "episervo/sim/epipole_sensor.h"
 
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace episervo {
 namespace sim {
@@ -22,12 +22,25 @@ void recordStats(const vision::EstimatorStats& st, EstimateRecord& rec) {
               (st.branch_ambiguous ? kFlagBranchAmbiguous : 0u) | (st.lmeds_fallback ? kFlagLmedsFallback : 0u) | (st.high_residual ? kFlagHighResidual : 0u);
   rec.refusal = st.refusalReason();
 }
+
+/// Share of the inliers whose correspondence is true (Correspondences::is_outlier = 0); -1 without inliers.
+double trueInlierShare(const vision::Correspondences& c, const std::vector<std::uint8_t>& inliers) {
+  std::size_t n = 0, good = 0;
+  for (std::size_t i = 0; i < c.size() && i < inliers.size(); ++i) {
+    if (!inliers[i]) continue;
+    ++n;
+    good += c.is_outlier[i] ? 0u : 1u;
+  }
+  return n ? static_cast<double>(good) / static_cast<double>(n) : -1.0;
+}
 }  // namespace
 
-EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
+EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene, std::unique_ptr<FeatureCamera> camera)
     : scene_(scene),
+      camera_(std::move(camera)),
       true_camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-      believed_camera_(sc.believedAlphaX(), sc.believedAlphaX(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+      believed_camera_(sc.believedAlphaX(), sc.believedAlphaX(), sc.camera.image_size_px[0],
+                       sc.camera.image_size_px[1]),
       estimator_(sc.epipoles.estimator),
       noise_(sc.camera.noise),
       rotation_tolerance_(sc.epipoles.rotation_tolerance),
@@ -36,14 +49,29 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
       estimator_initial_(sc.epipoles.estimator) {
   if (sc.epipoles.handover == EpipolesConfig::Handover::Resection)
     handover_ = std::make_unique<ResectionHandover>(sc.epipoles, believed_camera_, sc.sim.seed, third_view_);
-  vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
-  if (static_cast<int>(target_.size()) < std::max(8, sc.epipoles.estimator.min_points))
-    throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +
-                                   " landmarks; estimated epipoles need at least " +
-                                   std::to_string(std::max(8, sc.epipoles.estimator.min_points)));
-  common::Random rng_target(sc.sim.seed, 2);
-  vision::addPixelNoise(target_.pixels, noise_.sigma_px, rng_target);
-  const std::size_t n = scene.landmarks.size();
+  const int needed = std::max(8, sc.epipoles.estimator.min_points);
+  if (camera_) {
+    // Identical features are stale only after a motion that moves the image by pixels: 2 px of rotation,
+    // or a translation that moves a point 20 m away (the room's depth) by 2 px.
+    frozen_monitor_.setMinimumMotion(2.0 * 20.0 / true_camera_.alphaX(), 2.0 / true_camera_.alphaX());
+    const std::vector<Eigen::Vector2d>& features = camera_->targetFeatures();
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      target_.ids.push_back(static_cast<int>(i));
+      target_.pixels.push_back(features[i]);
+    }
+    if (static_cast<int>(target_.size()) < needed)
+      throw ConfigError("scene", "the target image has " + std::to_string(target_.size()) + " " +
+                                     vision::toString(sc.features.detector) +
+                                     " features; epipoles from images need at least " + std::to_string(needed));
+  } else {
+    vision::projectLandmarks(scene_, geometry::Pose2{}, true_camera_, target_);
+    if (static_cast<int>(target_.size()) < needed)
+      throw ConfigError("scene", "the target camera sees " + std::to_string(target_.size()) +
+                                     " landmarks; estimated epipoles need at least " + std::to_string(needed));
+    common::Random rng_target(sc.sim.seed, 2);
+    vision::addPixelNoise(target_.pixels, noise_.sigma_px, rng_target);
+  }
+  const std::size_t n = camera_ ? target_.size() : scene.landmarks.size();
   current_.ids.reserve(n);
   current_.pixels.reserve(n);
   current_.depths.reserve(n);
@@ -68,13 +96,29 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene)
   }
 }
 
+EpipoleSensor::~EpipoleSensor() = default;
+
 void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasurement& m, EstimateRecord& rec,
                             FaultInjector* faults) {
+  FeatureFrameStats pixels;
   if (!(faults && faults->current().frozen)) {  // frozen: the camera delivers the previous image again
-    vision::projectLandmarks(scene_, pose, true_camera_, current_);
-    vision::matchCorrespondences(current_, target_, matches_);
-    vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
+    if (camera_) {
+      camera_->match(pose, matches_, pixels);
+    } else {
+      vision::projectLandmarks(scene_, pose, true_camera_, current_);
+      vision::matchCorrespondences(current_, target_, matches_);
+      vision::corruptCurrentPoints(matches_, noise_, true_camera_, rng_current_);
+    }
     if (faults) faults->corruptImage(true_camera_, matches_);
+  }
+  rec.true_inlier_share = -1.0;
+  if (camera_) {
+    rec.features = pixels.features;
+    rec.matches = pixels.matches;
+    rec.render_ms = pixels.render_ms;
+    rec.detect_ms = pixels.detect_ms;
+    rec.match_ms = pixels.match_ms;
+    rec.estimate_ms = -1.0;
   }
   m.points = &matches_;
   m.pose.valid = false;
@@ -84,8 +128,11 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
     m.initial.valid = false;  // the third view is as stale as the rest
     return;
   }
+  const double t0 = camera_ ? camera_->now() : 0.0;
   const vision::EstimatorStats st = estimator_.estimate(matches_, believed_camera_, estimate_);
+  if (camera_) rec.estimate_ms = 1e3 * (camera_->now() - t0);
   recordStats(st, rec);
+  rec.true_inlier_share = trueInlierShare(matches_, estimate_.inliers);
   if (third_view_) measureThirdView(m.initial);
 
   m.valid = st.accepted() && std::isfinite(estimate_.epipoles.ecx) && std::isfinite(estimate_.epipoles.etx);

@@ -109,7 +109,10 @@ bool FrozenImageMonitor::update(const double* data, std::size_t n, const geometr
     has_previous_ = true;
     return false;
   }
-  return pose.x != content_pose_.x || pose.z != content_pose_.z || pose.phi != content_pose_.phi;
+  if (min_translation_ == 0.0 && min_rotation_ == 0.0)
+    return pose.x != content_pose_.x || pose.z != content_pose_.z || pose.phi != content_pose_.phi;
+  return std::hypot(pose.x - content_pose_.x, pose.z - content_pose_.z) > min_translation_ ||
+         std::fabs(pose.phi - content_pose_.phi) > min_rotation_;
 }
 
 bool FrozenImageMonitor::update(const vision::Correspondences& m, const geometry::Pose2& pose) {

@@ -56,6 +56,21 @@ void RunStatistics::add(const StepRecord& r) {
     ++s_.resection_rows;
     if (s_.handover_start_s < 0.0) s_.handover_start_s = r.t;
   }
+  if (r.estimate.frame && r.estimate.features >= 0) {
+    RunSummary::Pixels& p = s_.pixels;
+    ++p.frames;
+    p.features += r.estimate.features;
+    p.matches += r.estimate.matches;
+    p.inliers += r.estimate.inliers;
+    if (r.estimate.true_inlier_share >= 0.0) {
+      p.true_inlier_share += r.estimate.true_inlier_share;
+      ++p.share_frames;
+    }
+    p.render_ms += r.estimate.render_ms;
+    p.detect_ms += r.estimate.detect_ms;
+    p.match_ms += r.estimate.match_ms;
+    p.estimate_ms += std::max(0.0, r.estimate.estimate_ms);
+  }
   if (r.t <= T_ && r.measurement_valid) {
     sum_c_ += r.sc * r.sc;
     sum_t_ += r.st * r.st;
@@ -81,6 +96,13 @@ RunSummary RunStatistics::finish() const {
   if (n_track_ > 0) {
     out.mse_xi_c_px2 = sum_c_ / static_cast<double>(n_track_);
     out.mse_xi_t_px2 = sum_t_ / static_cast<double>(n_track_);
+  }
+  if (out.pixels.frames > 0) {
+    RunSummary::Pixels& p = out.pixels;
+    const double n = static_cast<double>(p.frames);
+    for (double* x : {&p.features, &p.matches, &p.inliers, &p.render_ms, &p.detect_ms, &p.match_ms, &p.estimate_ms})
+      *x /= n;
+    p.true_inlier_share = p.share_frames > 0 ? p.true_inlier_share / static_cast<double>(p.share_frames) : -1.0;
   }
   if (out.steps > 0) out.bounded_law_fraction = static_cast<double>(n_bounded_) / static_cast<double>(out.steps);
   out.converged = out.steps > 0 && std::fabs(out.final_pose.x) <= bounds_.x_m &&

@@ -23,6 +23,16 @@ constexpr double kHalfPi = 1.57079632679489661923;
 
 /// Image noise, outliers, feature loss and outlier bursts act on image points: the estimated source only.
 void requireImagePoints(const Scenario& sc) {
+  if (sc.epipoles.source == EpipolesConfig::Source::Images) {
+    // The rendered images carry no added noise: the detector's localisation error and its mismatches are it.
+    const char* because =
+        " is not applied to rendered images (the detector's errors and mismatches are the "
+        "noise of `epipoles.source: images`)";
+    if (sc.camera.noise.sigma_px > 0.0) throw ConfigError("camera.noise_px", std::string("pixel noise") + because);
+    if (sc.camera.noise.outlier_ratio > 0.0)
+      throw ConfigError("camera.outlier_ratio", std::string("the outlier ratio") + because);
+    return;
+  }
   if (sc.epipoles.source != EpipolesConfig::Source::Analytic) return;
   const auto refuse = [](const char* key, const std::string& what, const char* because) {
     throw ConfigError(key, what + " `epipoles.source: estimated` (analytic epipoles " + because + ")");
@@ -137,6 +147,7 @@ void Scenario::validate() const {
   }
   output.validate();
   faults.validate();
+  features.validate();
   // Below half a period, frame j + 1 is always due after frame j: frames stay in order.
   if (!(faults.period_jitter_s < 0.5 / camera.rate_hz))
     throw ConfigError("faults.period_jitter_s", "expected less than half the camera period, 0.5 / camera.rate_hz = " +

@@ -15,7 +15,7 @@ namespace sim {
 
 double measurementPeriod(const Scenario& sc) {
   const double dt = sc.sim.dt_s;
-  const bool framed = sc.epipoles.source == EpipolesConfig::Source::Estimated || sc.faults.frameFaults();
+  const bool framed = sc.estimatedEpipoles() || sc.faults.frameFaults();
   if (!framed) return dt;
   // Frame j is due at j / rate (+- jitter J) and taken at the first control period at or after
   // it: consecutive frames are at most ceil((1/rate + 2J) / dt) periods apart.
@@ -46,14 +46,14 @@ const Scenario& validated(const Scenario& scenario) {
 }
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene)
+Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene, const FeatureCameraFactory& cameras)
     : scenario_(validated(scenario)), actuator_(scenario_.robot.limits, scenario_.sim.dt_s) {
   controller_ = makeController(scenario_);
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
   faults_ = std::make_unique<FaultInjector>(scenario_.faults, scenario_.sim.seed, 1.0 / scenario_.camera.rate_hz);
   if (scene) scene_ = *scene;
-  source_ = makeMeasurementSource(scenario_, scene ? &scene_ : nullptr);
+  source_ = makeMeasurementSource(scenario_, scene ? &scene_ : nullptr, cameras);
   if (scene) {
     const CameraConfig& c = scenario_.camera;
     visibility_ = std::make_unique<LandmarkVisibility>(

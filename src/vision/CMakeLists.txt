@@ -20,7 +20,8 @@ target_sources(episervo_vision PRIVATE
   estimators/planar.cpp
   planar_fundamental.cpp
   planar_reconstruction.cpp
-  estimators/opencv_glue.cpp)
+  estimators/opencv_glue.cpp
+  features.cpp)
 # The estimator's internal headers (two_view.h, decisions.h, estimators/*.h) by their bare names: the layer
 # check (src/scripts/check-layers.py) refuses quoted includes that reach into another folder.
 target_include_directories(episervo_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/estimators)

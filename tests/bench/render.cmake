@@ -7,3 +7,7 @@ target_include_directories(episervo_bench_render PRIVATE ${PROJECT_SOURCE_DIR}/t
 episervo_add_benchmark(episervo_bench_run_images
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_run_images.cpp
   LIBS episervo_app)
+# epipoles.source: images: one camera frame (render, detect, match, estimate) at 640 x 480, and a short run.
+episervo_add_benchmark(episervo_bench_pixels
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_pixels.cpp
+  LIBS episervo_app episervo_io)

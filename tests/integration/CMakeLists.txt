@@ -61,3 +61,8 @@ episervo_add_gtest(episervo_fov_loop_tests
 episervo_add_gtest(episervo_pbvs_loop_tests
   SOURCES test_pbvs_loop.cpp
   LIBS episervo_io episervo_core)
+# epipoles.source: images through the executable (OSMesa, OpenCV features2d): a short run.
+episervo_add_gtest(episervo_images_loop_tests
+  SOURCES test_images_loop.cpp
+  LIBS episervo_io nlohmann_json::nlohmann_json)
+add_dependencies(episervo_images_loop_tests episervo)

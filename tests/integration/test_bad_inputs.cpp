@@ -151,7 +151,7 @@ const FileCase kScenarioFiles[] = {
   {"wrong_type_list_item.yaml",         3, "robot.initial_pose[1]",   "expected a number, got \"minus eight\""},
   {"wrong_type_map_key.yaml",           2, "",                        "expected a plain scalar as a map key"},
   {"list_wrong_length.yaml",            3, "robot.initial_pose",      "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
-  {"bad_enum.yaml",                     3, "epipoles.source",         "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
+  {"bad_enum.yaml",                     3, "epipoles.source",         "expected one of analytic|estimated|images, got \"estimate\"; did you mean `estimated`?"},
   {"bad_enum_estimator.yaml",           3, "epipoles.estimator",      "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential|planar|planar_ransac, got \"ransac\"; did you mean `fm_ransac`?"},
   {"bad_enum_handover.yaml",            3, "epipoles.handover",       "expected one of off|resection, got \"resect\"; did you mean `resection`?"},
   {"seed_overflow.yaml",                3, "sim.seed",                "expected a non-negative integer, got 18446744073709551616 (out of range)"},

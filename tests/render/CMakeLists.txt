@@ -31,3 +31,8 @@ episervo_add_gtest(episervo_run_page_tests
   SOURCES test_run_page.cpp
   LIBS episervo_app nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 add_dependencies(episervo_run_page_tests episervo)
+
+# epipoles.source: images: rendered pairs matched (app/feature_camera.h, vision/features.h).
+episervo_add_gtest(episervo_pixels_tests
+  SOURCES test_pixels.cpp
+  LIBS episervo_app)

@@ -1,14 +1,16 @@
 // Writes the small texture images of scenes/textures/ (deterministic; a few KB each).
 // Not a test: build and run by hand when the textures must be regenerated:
 //   cmake --build build --target episervo_make_textures && build/tests/render/episervo_make_textures scenes/textures
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpRGBa.h>
+#include <visp3/io/vpImageIo.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <string>
-
-#include <visp3/core/vpImage.h>
-#include <visp3/core/vpRGBa.h>
-#include <visp3/io/vpImageIo.h>
+#include <vector>
 
 namespace {
 
@@ -93,6 +95,48 @@ vpImage<vpRGBa> concrete() {
   return I;
 }
 
+/// "Dead leaves" for the feature detectors (scenes/textures/leaves_*.png): \p count opaque discs and
+/// rectangles of random colours painted one over the other, their sizes spread over scales (radius
+/// r_min (r_max / r_min)^u, u uniform: as many of each octave), so that corners and blobs are found at
+/// every distance and no two places of an image, nor two images (their own seeds), look alike.
+vpImage<vpRGBa> leaves(std::uint64_t seed, unsigned int width, unsigned int height, int count) {
+  Lcg rng(seed * 7919 + 13);
+  vpImage<vpRGBa> I(height, width);
+  const double base = 60 + 120 * rng.uniform();
+  for (unsigned int i = 0; i < height; ++i)
+    for (unsigned int j = 0; j < width; ++j) I[i][j] = vpRGBa(clampByte(base), clampByte(base), clampByte(base));
+  const double r_min = 2.0, r_max = 0.25 * std::fmin(width, height);
+  struct Leaf {
+    double r, cx, cy, aspect;
+    bool disc;
+    vpRGBa c;
+  };
+  std::vector<Leaf> all;
+  for (int k = 0; k < count; ++k) {
+    Leaf f;
+    f.r = r_min * std::pow(r_max / r_min, rng.uniform());
+    f.cx = width * rng.uniform(), f.cy = height * rng.uniform();
+    f.aspect = 0.5 + rng.uniform();
+    f.disc = rng.uniform() < 0.5;
+    f.c = vpRGBa(clampByte(255 * rng.uniform()), clampByte(255 * rng.uniform()), clampByte(255 * rng.uniform()));
+    all.push_back(f);
+  }
+  // Large first: the small ones stay visible on top (detail at every scale).
+  std::stable_sort(all.begin(), all.end(), [](const Leaf& a, const Leaf& b) { return a.r > b.r; });
+  for (const Leaf& f : all) {
+    const double r = f.r, cx = f.cx, cy = f.cy, aspect = f.aspect;
+    const int i0 = std::max(0, int(cy - r * aspect) - 1), i1 = std::min(int(height) - 1, int(cy + r * aspect) + 1);
+    const int j0 = std::max(0, int(cx - r) - 1), j1 = std::min(int(width) - 1, int(cx + r) + 1);
+    for (int i = i0; i <= i1; ++i) {
+      for (int j = j0; j <= j1; ++j) {
+        const double dx = (j - cx) / r, dy = (i - cy) / (r * aspect);
+        if (f.disc ? dx * dx + dy * dy <= 1.0 : (std::fabs(dx) <= 1.0 && std::fabs(dy) <= 1.0)) I[i][j] = f.c;
+      }
+    }
+  }
+  return I;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,5 +148,24 @@ int main(int argc, char** argv) {
   vpImageIo::write(bricks(), dir + "/bricks.png");
   vpImageIo::write(poster(), dir + "/poster.png");
   vpImageIo::write(concrete(), dir + "/concrete.png");
+  // The textured room (scenes/room_textured.yaml, src/scripts/gen-textured-room.py): one image per surface.
+  // Walls 512 x 128 (24 m and 17 m by 5 m), posters 192 x 128 (3 m by 2 m), box faces 128 x 128, six floor
+  // quads 256 x 256 (8 m by 15 m: the ground would tile one image every cell_m, a repetitive floor).
+  struct Leaves {
+    const char* name;
+    unsigned int w, h;
+    int count;
+  };
+  const Leaves files[] = {{"wall_back", 512, 128, 700}, {"wall_left", 512, 128, 700}, {"wall_right", 512, 128, 700}};
+  std::uint64_t seed = 1;
+  for (const Leaves& f : files) vpImageIo::write(leaves(seed++, f.w, f.h, f.count), dir + "/leaves_" + f.name + ".png");
+  for (int q = 1; q <= 6; ++q)
+    vpImageIo::write(leaves(seed++, 256, 256, 600), dir + "/leaves_floor" + std::to_string(q) + ".png");
+  for (int p = 1; p <= 5; ++p)
+    vpImageIo::write(leaves(seed++, 192, 128, 350), dir + "/leaves_poster" + std::to_string(p) + ".png");
+  for (int b = 1; b <= 7; ++b) {
+    for (const char* face : {"a", "b"})  // a: the faces towards -z and +z, b: the two others (never seen together)
+      vpImageIo::write(leaves(seed++, 128, 128, 250), dir + "/leaves_box" + std::to_string(b) + face + ".png");
+  }
   return 0;
 }

@@ -110,6 +110,9 @@ class OsmesaRenderer final : public Renderer {
 
  protected:
   void doRender(const vpHomogeneousMatrix& cMw, vpImage<vpRGBa>& image) override;
+  /// Reads the depth buffer of the last render back (glReadPixels) and inverts the projection's
+  /// depth mapping: Z = 2 f n / ((f + n) - (2 d - 1)(f - n)) for a window depth d < 1.
+  bool doReadDepth(vpImage<float>& depth_m) override;
 
  private:
   struct Impl;

@@ -62,6 +62,13 @@ class Renderer {
   /// Convenience: returns a new width() x height() image of the view at \p pose.
   vpImage<vpRGBa> render(const geometry::Pose2& pose);
 
+  /// The depth of the last render() (for evaluation: which image points are geometrically true):
+  /// \p depth_m (resized to width() x height(), same pixel layout as the image) receives, per pixel,
+  /// the depth Z [m] along the optical axis of the surface drawn there, +infinity where only the
+  /// background is. Returns false (and leaves \p depth_m alone) when the renderer has no depth
+  /// (NullRenderer) or nothing was rendered yet.
+  bool readDepth(vpImage<float>& depth_m);
+
  protected:
   /// \throws std::invalid_argument if \p width or \p height is 0.
   Renderer(unsigned int width, unsigned int height);
@@ -69,6 +76,9 @@ class Renderer {
   /// The hook: draw the view of a camera at \p cMw into \p image. Called by render() with
   /// a validated, finite, rigid \p cMw and an image already of size width() x height().
   virtual void doRender(const vpHomogeneousMatrix& cMw, vpImage<vpRGBa>& image) = 0;
+
+  /// The hook of readDepth(): \p depth_m is already width() x height(). Default: no depth (false).
+  virtual bool doReadDepth(vpImage<float>& depth_m);
 
  private:
   unsigned int width_;

@@ -32,6 +32,7 @@
 #include "episervo/common/random.h"
 #include "episervo/control/measurement.h"
 #include "episervo/sim/faults.h"
+#include "episervo/sim/feature_camera.h"
 #include "episervo/sim/measurement_source.h"
 #include "episervo/sim/resection_handover.h"
 #include "episervo/sim/scenario.h"
@@ -50,36 +51,44 @@ namespace sim {
 bool headingFromInfiniteHomography(const Eigen::Matrix3d& H, const Eigen::Matrix3d& K, double tolerance,
                                    double& phi);
 
-/// The estimated measurement source (`epipoles.source: estimated`, sim/measurement_source.h).
+/// The estimated measurement sources (sim/measurement_source.h): `epipoles.source: estimated` (the
+/// landmarks' projections, matched by id) and, given a FeatureCamera, `images` (features detected in
+/// the rendered images and matched to the target image's: the target features replace the landmarks,
+/// their index is the id; no pixel noise or outliers are added, the detector's errors and mismatches
+/// are the noise). Everything after the correspondences (estimator, refusals, branch filter, third
+/// view, hand-over) is the same for both.
 class EpipoleSensor : public MeasurementSource {
 public:
-  /// \throws ConfigError (key `scene`) if the scene has fewer than 8 landmarks seen by the target camera.
-  EpipoleSensor(const Scenario& scenario, const vision::Scene& scene);
+ /// \throws ConfigError (key `scene`) if the scene has fewer than 8 landmarks seen by the target camera
+ ///         (with \p camera: if the target image has fewer than 8 features).
+ EpipoleSensor(const Scenario& scenario, const vision::Scene& scene, std::unique_ptr<FeatureCamera> camera = nullptr);
+ ~EpipoleSensor() override;
 
-  /// Takes one frame at the robot's true pose: fills the measurement for the task and
-  /// the estimator's statistics. A refused estimate gives measurement.valid = false.
-  /// With \p faults (sim/faults.h), its current frame's image faults are applied: a frozen frame
-  /// re-uses the previous frame's correspondences; feature loss and outlier bursts corrupt them.
-  /// A frame whose points equal the previous frame's although the robot moved is refused, unestimated
-  /// (flag kFlagFrozenImage): with or without injected faults.
-  /// The measurement also carries the frame's correspondences (`points`) and, when the estimate
-  /// is accepted, its relative pose (`pose`).
-  void measure(const geometry::Pose2& pose, control::EpipoleMeasurement& measurement, EstimateRecord& record,
-               FaultInjector* faults = nullptr) override;
+ /// Takes one frame at the robot's true pose: fills the measurement for the task and
+ /// the estimator's statistics. A refused estimate gives measurement.valid = false.
+ /// With \p faults (sim/faults.h), its current frame's image faults are applied: a frozen frame
+ /// re-uses the previous frame's correspondences; feature loss and outlier bursts corrupt them.
+ /// A frame whose points equal the previous frame's although the robot moved is refused, unestimated
+ /// (flag kFlagFrozenImage): with or without injected faults.
+ /// The measurement also carries the frame's correspondences (`points`) and, when the estimate
+ /// is accepted, its relative pose (`pose`).
+ void measure(const geometry::Pose2& pose, control::EpipoleMeasurement& measurement, EstimateRecord& record,
+              FaultInjector* faults = nullptr) override;
 
-  std::size_t targetPointCount() const { return target_.size(); }
-  const vision::ImagePoints& targetPoints() const { return target_; }
-  const vision::Correspondences* lastCorrespondences() const override { return &matches_; }
-  const vision::EpipoleEstimate& lastEstimate() const { return estimate_; }
-  /// Third view: the initial image (empty until the first frame or without depth correction).
-  const vision::ImagePoints& initialPoints() const { return initial_; }
-  /// Third view: the last frame's estimator statistics of the pair (current, initial).
-  const EstimateRecord* lastThirdViewRecord() const override { return &third_record_; }
-  /// The near-goal hand-over (nullptr when `epipoles.handover` is off).
-  const ResectionHandover* handover() const override { return handover_.get(); }
+ std::size_t targetPointCount() const { return target_.size(); }
+ const vision::ImagePoints& targetPoints() const { return target_; }
+ const vision::Correspondences* lastCorrespondences() const override { return &matches_; }
+ const vision::EpipoleEstimate& lastEstimate() const { return estimate_; }
+ /// Third view: the initial image (empty until the first frame or without depth correction).
+ const vision::ImagePoints& initialPoints() const { return initial_; }
+ /// Third view: the last frame's estimator statistics of the pair (current, initial).
+ const EstimateRecord* lastThirdViewRecord() const override { return &third_record_; }
+ /// The near-goal hand-over (nullptr when `epipoles.handover` is off).
+ const ResectionHandover* handover() const override { return handover_.get(); }
 
 private:
   const vision::Scene& scene_;
+  std::unique_ptr<FeatureCamera> camera_;  ///< `images` source; null: landmarks matched by id
   vision::CameraModel true_camera_;
   vision::CameraModel believed_camera_;
   vision::EpipoleEstimator estimator_;

@@ -118,9 +118,18 @@ public:
   bool update(const vision::Correspondences& matches, const geometry::Pose2& pose);
   /// Room for frames of up to \p n values, so that update() allocates nothing.
   void reserve(std::size_t n) { previous_.reserve(n); }
+  /// The motion below which an identical frame is not stale: a translation up to \p translation_m [m]
+  /// and a rotation up to \p rotation_rad [rad] (default 0, 0: any motion). Detected features sit on
+  /// the pixel grid, so a rendered view after a sub-pixel motion gives the same features (images source).
+  void setMinimumMotion(double translation_m, double rotation_rad) {
+    min_translation_ = translation_m;
+    min_rotation_ = rotation_rad;
+  }
 
 private:
   std::vector<double> previous_;
+  double min_translation_ = 0.0;
+  double min_rotation_ = 0.0;
   geometry::Pose2 content_pose_;  ///< pose at the first frame with the content of previous_
   bool has_previous_ = false;
 };

@@ -7,7 +7,9 @@
 /// frames) and asks its source for the measurement at the robot's true pose. Sources:
 ///  - `analytic` (AnalyticSource): eq. (5) at the true pose with the true alpha_x, and the pose's branch;
 ///  - `estimated` (EpipoleSensor): the scene's landmarks projected into the target and current
-///    images, corrupted, and given to the epipole estimator.
+///    images, corrupted, and given to the epipole estimator;
+///  - `images` (EpipoleSensor with a FeatureCamera, sim/feature_camera.h): the rendered current view's
+///    features matched to the target image's, given to the same estimator.
 /// Adding one: a class implementing MeasurementSource in its own file of src/sim/, a value of
 /// EpipolesConfig::Source with its name (the key table, io/scenario_yaml.cpp), and one case of
 /// makeMeasurementSource().
@@ -17,6 +19,7 @@
 #include "episervo/control/measurement.h"
 #include "episervo/geometry/pose.h"
 #include "episervo/sim/faults.h"
+#include "episervo/sim/feature_camera.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/sim/step_record.h"
 #include "episervo/vision/camera.h"
@@ -47,10 +50,11 @@ public:
 };
 
 /// The source `epipoles.source` of \p scenario names; \p scene (kept by reference: it must outlive
-/// the source) for the estimated one.
-/// \throws ConfigError (key `scene`) when the estimated source has no scene, or its target image
-///         has too few landmarks.
-std::unique_ptr<MeasurementSource> makeMeasurementSource(const Scenario& scenario, const vision::Scene* scene);
+/// the source) for the estimated and images ones; \p cameras builds the images source's camera.
+/// \throws ConfigError (key `scene`) when the estimated or images source has no scene, or its target image
+///         has too few landmarks (features); (key `epipoles.source`) for `images` without \p cameras.
+std::unique_ptr<MeasurementSource> makeMeasurementSource(const Scenario& scenario, const vision::Scene* scene,
+                                                         const FeatureCameraFactory& cameras = {});
 
 }  // namespace sim
 }  // namespace episervo

@@ -109,6 +109,14 @@ struct RunSummary {
   const char* handover = "off";
   double handover_start_s = -1.0;  ///< first time after t = 0 a measurement came from the resection [s]; -1 if none
   long resection_rows = 0;         ///< rows whose measurement came from the resection (t > 0)
+  /// `epipoles.source: images`: means over the camera frames (summary.json `pixels`; frames = 0 otherwise).
+  struct Pixels {
+    long frames = 0;
+    double features = 0.0, matches = 0.0, inliers = 0.0;
+    double true_inlier_share = 0.0;  ///< mean over the frames with inliers
+    long share_frames = 0;           ///< frames with inliers (true_inlier_share's count)
+    double render_ms = 0.0, detect_ms = 0.0, match_ms = 0.0, estimate_ms = 0.0;
+  } pixels;
 };
 
 /// Accumulates a RunSummary from StepRecords.

@@ -24,6 +24,7 @@
 #include "episervo/robot/unicycle.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
+#include "episervo/vision/features.h"
 
 namespace episervo {
 namespace sim {
@@ -52,9 +53,11 @@ struct CameraConfig {
 };
 
 struct EpipolesConfig {
-  enum class Source { Analytic, Estimated };
+  enum class Source { Analytic, Estimated, Images };
   enum class Handover { Off, Resection };
-  Source source = Source::Analytic;   ///< `analytic` (eq. 5) or `estimated` (from image points)
+  /// `analytic` (eq. 5), `estimated` (from the landmarks' projections, matched by id) or `images`
+  /// (from features detected in the rendered images and matched: sim/feature_camera.h)
+  Source source = Source::Analytic;
   /// `epipoles.estimator` (the method) and the estimator's keys `epipoles.ransac_threshold_px`, ...
   /// (the members it has no key for keep their defaults).
   vision::EstimatorOptions estimator;
@@ -153,6 +156,11 @@ struct Scenario {
   SimConfig sim;
   OutputConfig output;
   FaultsConfig faults;
+  /// `features.*`: the detector and matcher of `epipoles.source: images` (vision/features.h).
+  vision::FeatureOptions features;
+
+  /// Epipoles estimated from image points (the `estimated` or the `images` source).
+  bool estimatedEpipoles() const { return epipoles.source != EpipolesConfig::Source::Analytic; }
 
   /// alpha_x,e: the focal length the controller believes, in pixels of the true camera [px].
   double believedAlphaX() const { return controller.focal_mm / camera.pixel_mm; }

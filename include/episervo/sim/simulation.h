@@ -33,6 +33,7 @@
 #include "episervo/control/epipolar_smc_params.h"
 #include "episervo/robot/actuator.h"
 #include "episervo/sim/faults.h"
+#include "episervo/sim/feature_camera.h"
 #include "episervo/sim/measurement_source.h"
 #include "episervo/sim/run_summary.h"
 #include "episervo/sim/scenario.h"
@@ -55,59 +56,60 @@ double measurementPeriod(const Scenario& scenario);
 
 class Simulation {
 public:
-  /// Validates the scenario (ConfigError), builds the controller and the measurement source,
-  /// and initialises the controller from the measurement at t = 0.
-  /// \param scene required when epipoles.source is estimated (copied); may be null otherwise.
-  ///        With any source, a scene gives each StepRecord its `visible` count (sim/visibility.h);
-  ///        it never changes the trajectory of an analytic run.
-  /// \throws ConfigError (key `scene`) when the estimated source has no scene or its first
-  ///         estimate, at the initial pose, is refused; (key `controller.type`) for an unknown controller.
-  explicit Simulation(const Scenario& scenario, const vision::Scene* scene = nullptr);
-  ~Simulation();
-  Simulation(const Simulation&) = delete;
-  Simulation& operator=(const Simulation&) = delete;
+ /// Validates the scenario (ConfigError), builds the controller and the measurement source,
+ /// and initialises the controller from the measurement at t = 0.
+ /// \param scene required when epipoles.source is estimated (copied); may be null otherwise.
+ ///        With any source, a scene gives each StepRecord its `visible` count (sim/visibility.h);
+ ///        it never changes the trajectory of an analytic run.
+ /// \throws ConfigError (key `scene`) when the estimated source has no scene or its first
+ ///         estimate, at the initial pose, is refused; (key `controller.type`) for an unknown controller.
+ /// \param cameras builds the camera of `epipoles.source: images` (sim/feature_camera.h; the program's
+ ///        renders with OSMesa: app/feature_camera.h); required with that source only.
+ explicit Simulation(const Scenario& scenario, const vision::Scene* scene = nullptr,
+                     const FeatureCameraFactory& cameras = {});
+ ~Simulation();
+ Simulation(const Simulation&) = delete;
+ Simulation& operator=(const Simulation&) = delete;
 
-  /// Number of rows a full run produces: floor(duration / dt) + 1 (t = 0 .. duration).
-  long stepCount() const { return steps_; }
+ /// Number of rows a full run produces: floor(duration / dt) + 1 (t = 0 .. duration).
+ long stepCount() const { return steps_; }
 
-  /// Computes the command at the current time, fills `record`, applies the command and
-  /// advances time. Returns false (and does nothing) once the run is over.
-  bool step(StepRecord& record);
+ /// Computes the command at the current time, fills `record`, applies the command and
+ /// advances time. Returns false (and does nothing) once the run is over.
+ bool step(StepRecord& record);
 
-  /// Runs to the end, calling `observer` (if any) for every step; returns the statistics.
-  RunSummary run(const std::function<void(const StepRecord&)>& observer = {});
+ /// Runs to the end, calling `observer` (if any) for every step; returns the statistics.
+ RunSummary run(const std::function<void(const StepRecord&)>& observer = {});
 
-  const geometry::Pose2& pose() const { return pose_; }
-  double time() const { return static_cast<double>(k_) * scenario_.sim.dt_s; }
-  const Scenario& scenario() const { return scenario_; }
-  const control::Controller& controller() const { return *controller_; }
-  const MeasurementSource& source() const { return *source_; }
+ const geometry::Pose2& pose() const { return pose_; }
+ double time() const { return static_cast<double>(k_) * scenario_.sim.dt_s; }
+ const Scenario& scenario() const { return scenario_; }
+ const control::Controller& controller() const { return *controller_; }
+ const MeasurementSource& source() const { return *source_; }
 
 private:
-  /// Measurements in camera frames: the estimated source, or analytic with a frame fault.
-  bool framed() const {
-    return scenario_.epipoles.source == EpipolesConfig::Source::Estimated || scenario_.faults.frameFaults();
-  }
-  /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
-  bool measure(long k);
-  void recordThirdView(const control::ControllerState& state, StepRecord& record) const;
+ /// Measurements in camera frames: the estimated or images source, or analytic with a frame fault.
+ bool framed() const { return scenario_.estimatedEpipoles() || scenario_.faults.frameFaults(); }
+ /// Updates measurement_ (and estimate_) for time t; returns true if a frame was taken.
+ bool measure(long k);
+ void recordThirdView(const control::ControllerState& state, StepRecord& record) const;
 
-  Scenario scenario_;
-  std::unique_ptr<control::Controller> controller_;
-  robot::Actuator actuator_;
-  geometry::Pose2 pose_;
-  long k_ = 0;
-  long steps_ = 0;
-  vision::Scene scene_;
-  std::unique_ptr<MeasurementSource> source_;
-  std::unique_ptr<LandmarkVisibility> visibility_;  ///< with a scene, any source
-  control::EpipoleMeasurement measurement_;
-  EstimateRecord estimate_;
-  long next_frame_ = 0;        ///< index j of the next camera frame, at t = j / rate
-  int degenerate_frames_ = 0;  ///< consecutive degenerate frames
-  double last_measured_t_ = 0.0;  ///< time both epipoles were last measured (StepRecord::held_s) [s]
-  std::unique_ptr<FaultInjector> faults_;
-  std::uint32_t frame_faults_ = 0;  ///< FaultBit bits of the frame at this step
+ Scenario scenario_;
+ std::unique_ptr<control::Controller> controller_;
+ robot::Actuator actuator_;
+ geometry::Pose2 pose_;
+ long k_ = 0;
+ long steps_ = 0;
+ vision::Scene scene_;
+ std::unique_ptr<MeasurementSource> source_;
+ std::unique_ptr<LandmarkVisibility> visibility_;  ///< with a scene, any source
+ control::EpipoleMeasurement measurement_;
+ EstimateRecord estimate_;
+ long next_frame_ = 0;           ///< index j of the next camera frame, at t = j / rate
+ int degenerate_frames_ = 0;     ///< consecutive degenerate frames
+ double last_measured_t_ = 0.0;  ///< time both epipoles were last measured (StepRecord::held_s) [s]
+ std::unique_ptr<FaultInjector> faults_;
+ std::uint32_t frame_faults_ = 0;  ///< FaultBit bits of the frame at this step
 };
 
 }  // namespace sim

@@ -23,6 +23,17 @@ struct EstimateRecord {
   double parallax_ratio = -1.0;  ///< homography RMS / fundamental RMS (degeneracy test); -1: not computed
   std::uint32_t flags = 0;       ///< EstimateFlag bits (epipole_sensor.h)
   const char* refusal = "";      ///< name of the first refusing flag, "" when accepted
+  /// Share of the estimate's inliers whose correspondence is true (ground truth, for evaluation only:
+  /// `estimated`, not an injected outlier; `images`, consistent with the rendered depth); -1: not computed.
+  double true_inlier_share = -1.0;
+  /// `images` source (sim/feature_camera.h): features detected, matches kept, and the stage times of
+  /// the frame [ms]; -1 for the other sources.
+  int features = -1;
+  int matches = -1;
+  double render_ms = -1.0;
+  double detect_ms = -1.0;
+  double match_ms = -1.0;
+  double estimate_ms = -1.0;
 };
 
 /// The depth correction's quantities at a step (step 2; the pair (initial, current)).

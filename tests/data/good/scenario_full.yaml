@@ -90,3 +90,7 @@ faults:
   outlier_burst_ratio: 0.3
   nan_at_s: 40
   period_jitter_s: 0.005
+features:
+  detector: sift
+  max_features: 500
+  ratio: 0.7

@@ -188,7 +188,7 @@ const BadCase kBadScenarios[] = {
   {"inf.yaml",                         "robot.max_v_mps",       3, "infinity is not allowed"},
   {"inf_in_list.yaml",                 "robot.initial_pose[1]", 5, "infinity is not allowed"},
   {"list_wrong_length.yaml",           "robot.initial_pose",    3, "expected a list of 3 numbers [x_m, z_m, phi_deg], got a list of 2 items"},
-  {"bad_enum.yaml",                    "epipoles.source",       3, "expected one of analytic|estimated, got \"estimate\"; did you mean `estimated`?"},
+  {"bad_enum.yaml",                    "epipoles.source",       3, "expected one of analytic|estimated|images, got \"estimate\"; did you mean `estimated`?"},
   {"bad_enum_estimator.yaml",          "epipoles.estimator",    3, "expected one of fm_8point|fm_ransac|usac_magsac|usac_accurate|essential|planar|planar_ransac"},
   {"syntax_error.yaml",                "",                      4, "invalid YAML"},
   {"not_a_map.yaml",                   "",                      2, "expected a map of scenario keys"},
@@ -292,6 +292,9 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_TRUE(s.output.plots);
   EXPECT_EQ(s.faults.drop_probability, 0.05);
   EXPECT_EQ(s.faults.period_jitter_s, 0.005);
+  EXPECT_EQ(s.features.detector, vision::FeatureDetector::Sift);
+  EXPECT_EQ(s.features.max_features, 500);
+  EXPECT_EQ(s.features.ratio, 0.7);
 
   // Every key differs from its default in this fixture: resetting any one of them
   // to its documented default changes the resolved YAML.
@@ -374,7 +377,8 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
   // name, scene + robot 6 + camera 6 + epipoles 15 + controller 31 (3 of them pbvs) + sim 8 + output 5 + faults 11
-  EXPECT_EQ(docs.size(), 84u);
+  // + features 3
+  EXPECT_EQ(docs.size(), 87u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

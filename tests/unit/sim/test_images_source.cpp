@@ -1,0 +1,143 @@
+// epipoles.source: images through the core's seam (sim/feature_camera.h) with a scripted camera: the
+// landmarks' exact projections stand for matched features (the target features are the target image's
+// landmarks, their index the id), and the camera loses its matches from a given time. What is tested is the
+// core's part: the sensor and the loop act on what the camera gives, and never on a refused estimate.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "episervo/io/scene_yaml.h"
+#include "episervo/sim/feature_camera.h"
+#include "episervo/sim/scenario.h"
+#include "episervo/sim/simulation.h"
+#include "episervo/vision/camera.h"
+
+namespace {
+
+namespace sim = episervo::sim;
+namespace vision = episervo::vision;
+namespace geo = episervo::geometry;
+
+/// Matches = the landmarks seen in both views (exact projections); from `lose_at_s` on, only `kept` of them.
+class ScriptedCamera final : public sim::FeatureCamera {
+ public:
+  ScriptedCamera(const sim::Scenario& sc, const vision::Scene& scene, double lose_at_s, std::size_t kept)
+      : scene_(scene),
+        camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+        lose_at_frame_(static_cast<long>(std::ceil(lose_at_s * sc.camera.rate_hz))),
+        kept_(kept) {
+    vision::projectLandmarks(scene_, geo::Pose2{}, camera_, target_);
+  }
+  const std::vector<Eigen::Vector2d>& targetFeatures() const override { return target_.pixels; }
+  void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
+    vision::projectLandmarks(scene_, pose, camera_, current_);
+    vision::matchCorrespondences(current_, target_, out);
+    // Landmark ids -> target feature indices (target_.ids is increasing: a binary search).
+    for (int& id : out.ids)
+      id = static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), id) - target_.ids.begin());
+    if (frame_++ >= lose_at_frame_ && out.size() > kept_) {
+      out.ids.resize(kept_);
+      out.current.resize(kept_);
+      out.target.resize(kept_);
+      out.is_outlier.resize(kept_);
+    }
+    stats.features = static_cast<int>(current_.size());
+    stats.matches = static_cast<int>(out.size());
+  }
+  double now() const override { return 0.0; }
+
+ private:
+  const vision::Scene& scene_;
+  vision::CameraModel camera_;
+  vision::ImagePoints target_, current_;
+  long lose_at_frame_;
+  std::size_t kept_;
+  long frame_ = 0;
+};
+
+sim::Scenario imagesScenario() {
+  sim::Scenario sc;
+  sc.epipoles.source = sim::EpipolesConfig::Source::Images;
+  sc.epipoles.estimator.method = "planar_ransac";
+  sc.sim.duration_s = 4.0;
+  return sc;
+}
+
+vision::Scene room() { return episervo::io::loadScene(std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml"); }
+
+TEST(ImagesSource, WithoutACameraFactoryIsAConfigErrorNamingTheSource) {
+  const vision::Scene scene = room();
+  try {
+    sim::Simulation s(imagesScenario(), &scene);
+    FAIL() << "no error";
+  } catch (const episervo::ConfigError& e) {
+    EXPECT_EQ(e.key(), "epipoles.source");
+  }
+}
+
+TEST(ImagesSource, ActsOnTheCamerasMatchesAndHoldsWhenTooFewSurvive) {
+  const vision::Scene scene = room();
+  const sim::Scenario sc = imagesScenario();
+  // From t = 2 s, 6 matches survive: fewer than the 8 the estimator needs.
+  const sim::FeatureCameraFactory cameras = [](const sim::Scenario& s, const vision::Scene& sc_scene) {
+    return std::make_unique<ScriptedCamera>(s, sc_scene, 2.0, 6);
+  };
+  sim::Simulation simulation(sc, &scene, cameras);
+  int acted = 0, held_after_loss = 0, rows_after_loss = 0;
+  simulation.run([&](const sim::StepRecord& r) {
+    if (r.t < 1.99) {
+      // Exact projections: every frame before the loss is accepted, and the robot is driven.
+      EXPECT_TRUE(r.measurement_valid) << r.t;
+      EXPECT_GE(r.estimate.matches, 8) << r.t;
+      acted += (r.commanded.v != 0.0 || r.commanded.w != 0.0) ? 1 : 0;
+      if (r.estimate.frame) EXPECT_DOUBLE_EQ(r.estimate.true_inlier_share, 1.0) << r.t;  // no false match given
+    } else if (r.t >= 2.0 + 1.0 / sc.camera.rate_hz + sc.sim.dt_s) {
+      // After the first frame with 6 matches: refused (too few points), the task holds, zero command.
+      ++rows_after_loss;
+      EXPECT_FALSE(r.measurement_valid) << r.t;
+      EXPECT_EQ(std::string(r.estimate.refusal), "too_few_points") << r.t;
+      EXPECT_EQ(r.estimate.matches, 6) << r.t;
+      EXPECT_EQ(r.law, episervo::control::Law::Hold) << r.t;
+      EXPECT_EQ(r.commanded.v, 0.0) << r.t;
+      EXPECT_EQ(r.commanded.w, 0.0) << r.t;
+      held_after_loss += r.law == episervo::control::Law::Hold ? 1 : 0;
+    }
+  });
+  EXPECT_GT(acted, 100);
+  EXPECT_GT(rows_after_loss, 150);
+  EXPECT_EQ(held_after_loss, rows_after_loss);
+}
+
+TEST(ImagesSource, ATargetImageWithTooFewFeaturesIsRefused) {
+  const vision::Scene scene = room();
+  const sim::FeatureCameraFactory cameras = [](const sim::Scenario& s, const vision::Scene& sc_scene) {
+    auto camera = std::make_unique<ScriptedCamera>(s, sc_scene, 0.0, 6);
+    return camera;
+  };
+  vision::Scene few = scene;
+  few.landmarks.resize(7);  // the target image then has at most 7 features
+  try {
+    sim::Simulation s(imagesScenario(), &few, cameras);
+    FAIL() << "no error";
+  } catch (const episervo::ConfigError& e) {
+    EXPECT_EQ(e.key(), "scene");
+    EXPECT_NE(std::string(e.what()).find("features"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImagesSource, RefusesPixelNoiseAndOutliers) {
+  sim::Scenario sc = imagesScenario();
+  sc.camera.noise.sigma_px = 1.0;
+  try {
+    sc.validate();
+    FAIL() << "no error";
+  } catch (const episervo::ConfigError& e) {
+    EXPECT_EQ(e.key(), "camera.noise_px");
+  }
+}
+
+}  // namespace
