@@ -7,8 +7,9 @@
 // The OSMesa* functions themselves exist only in libOSMesa, so they are safe to call by name.
 #include "episervo/render/osmesa_renderer.h"
 
-#include <GL/glext.h>
 #include <GL/osmesa.h>  // includes GL/gl.h
+// (after osmesa.h, which defines the GL types it uses)
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,13 +32,15 @@ namespace {
 
 static_assert(sizeof(vpRGBa) == 4, "vpRGBa must be 4 packed bytes (R, G, B, A)");
 
-#define EPISERVO_GL_FUNCTIONS(X)                                                                                \
-  X(glGetString)                                                                                                \
-  X(glGetError) X(glGetFloatv) X(glViewport) X(glClearColor) X(glClear) X(glColorMask) X(glEnable) X(glDisable) \
-      X(glDepthFunc) X(glMatrixMode) X(glLoadMatrixd) X(glLoadIdentity) X(glBegin) X(glEnd) X(glVertex3d)       \
-          X(glTexCoord2d) X(glColor3d) X(glColor3ub) X(glGenTextures) X(glBindTexture) X(glTexImage2D)          \
-              X(glTexParameteri) X(glTexParameterf) X(glPixelStorei) X(glFinish) X(glTexEnvi) X(glShadeModel)   \
-                  X(glGenLists) X(glNewList) X(glEndList) X(glCallList) X(glHint) X(glReadPixels)
+// clang-format off
+#define EPISERVO_GL_FUNCTIONS(X)                                                                  \
+  X(glGetString) X(glGetError) X(glGetFloatv) X(glViewport) X(glClearColor) X(glClear)             \
+  X(glColorMask) X(glEnable) X(glDisable) X(glDepthFunc) X(glMatrixMode) X(glLoadMatrixd)          \
+  X(glLoadIdentity) X(glBegin) X(glEnd) X(glVertex3d) X(glTexCoord2d) X(glColor3d) X(glColor3ub)   \
+  X(glGenTextures) X(glBindTexture) X(glTexImage2D) X(glTexParameteri) X(glTexParameterf)          \
+  X(glPixelStorei) X(glFinish) X(glTexEnvi) X(glShadeModel) X(glGenLists) X(glNewList)             \
+  X(glEndList) X(glCallList) X(glHint) X(glReadPixels)
+// clang-format on
 
 /// The GL functions used, loaded from OSMesa (see the top of this file).
 struct GlApi {
