@@ -33,11 +33,13 @@ configure_file(run_page_template.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run_
 target_include_directories(episervo_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The media module, libepiservo_media.so next to build/episervo: the run images, composites and video
-# (run_images.cpp, video_file.cpp) with the render layer, OSMesa, ViSP's io and OpenCV's imgcodecs and
-# videoio. openRunImageWriter() (run_images_open.cpp) loads it with dlopen when a run has images on, so
-# a run without images does not load those ~220 shared libraries (README, "Performance": start-up).
+# (run_images.cpp, video_file.cpp) and the rendering feature camera of epipoles.source: images
+# (feature_camera.cpp), with the render layer, OSMesa, ViSP's io and OpenCV's imgcodecs and
+# videoio. openRunImageWriter() and renderedFeatureCameras() (run_images_open.cpp) load it with dlopen
+# when a run has images on or takes its epipoles from images, so other runs do not load those ~220
+# shared libraries (README, "Performance": start-up).
 # Only its entry point is exported; the copies of the layers it links are hidden (--exclude-libs).
-add_library(episervo_media MODULE run_images.cpp video_file.cpp)
+add_library(episervo_media MODULE run_images.cpp video_file.cpp feature_camera.cpp)
 target_link_libraries(episervo_media PRIVATE episervo_app episervo_render visp_io opencv_core opencv_imgproc
                                              opencv_videoio episervo_warnings)
 set_target_properties(episervo_media PROPERTIES

@@ -1,6 +1,7 @@
-// The light part of run_images.h, linked into the executable: the schedule of output frames and the
-// loader of the media module (libepiservo_media.so), which holds the writer itself (run_images.cpp,
-// video_file.cpp and the render layer, with OSMesa, ViSP's io and OpenCV's imgcodecs and videoio).
+// The light part of run_images.h and feature_camera.h, linked into the executable: the schedule of
+// output frames and the loader of the media module (libepiservo_media.so), which holds the writer
+// itself (run_images.cpp, video_file.cpp), the rendering feature camera (feature_camera.cpp) and the
+// render layer, with OSMesa, ViSP's io and OpenCV's imgcodecs and videoio.
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <system_error>
 #include <vector>
 
+#include "episervo/app/feature_camera.h"
 #include "episervo/app/run_images.h"
 
 namespace episervo {
@@ -80,13 +82,11 @@ std::vector<std::string> moduleCandidates() {
   return files;
 }
 
-using OpenFunction = decltype(&episervo_media_open_run_images);
-
 /// dlopen once per process (thread-safe: sweeps run trials on worker threads); never closed, as
-/// Mesa and the codecs keep threads and atexit handlers.
-OpenFunction loadModule() {
+/// Mesa and the codecs keep threads and atexit handlers. Returns the module's handle.
+void* loadModule() {
   static std::once_flag once;
-  static OpenFunction open = nullptr;
+  static void* module = nullptr;
   static std::string error;
   std::call_once(once, [] {
     std::string tried;
@@ -97,19 +97,26 @@ OpenFunction loadModule() {
         continue;
       }
       void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (handle == nullptr) {
-        const char* why = dlerror();
-        tried += (tried.empty() ? "" : ", ") + file + " (" + (why ? why : "dlopen failed") + ")";
-        continue;
+      if (handle != nullptr) {
+        module = handle;
+        return;
       }
-      open = reinterpret_cast<OpenFunction>(dlsym(handle, "episervo_media_open_run_images"));
-      if (open != nullptr) return;
-      tried += (tried.empty() ? "" : ", ") + file + " (no episervo_media_open_run_images)";
+      const char* why = dlerror();
+      tried += (tried.empty() ? "" : ", ") + file + " (" + (why ? why : "dlopen failed") + ")";
     }
-    error = "images and video need the media module " + std::string(kModuleName) + ", not loaded: " + tried;
+    error = "images, video and epipoles from images need the media module " + std::string(kModuleName) +
+            ", not loaded: " + tried;
   });
-  if (open == nullptr) throw std::runtime_error(error);
-  return open;
+  if (module == nullptr) throw std::runtime_error(error);
+  return module;
+}
+
+/// The module's entry point \p name, of the type of \p F.
+template <typename F>
+F moduleFunction(F, const char* name) {
+  void* symbol = dlsym(loadModule(), name);
+  if (symbol == nullptr) throw std::runtime_error(std::string("the media module ") + kModuleName + " has no " + name);
+  return reinterpret_cast<F>(symbol);
 }
 
 }  // namespace
@@ -125,8 +132,17 @@ std::string mediaModulePath() {
 std::unique_ptr<RunImageWriter> openRunImageWriter(const sim::Scenario& scenario, const vision::Scene& scene,
                                                    const std::string& run_dir, const std::string& scene_file,
                                                    std::ostream& warnings) {
-  return std::unique_ptr<RunImageWriter>(loadModule()(scenario, scene, run_dir, scene_file, warnings));
+  static const auto open = moduleFunction(&episervo_media_open_run_images, "episervo_media_open_run_images");
+  return std::unique_ptr<RunImageWriter>(open(scenario, scene, run_dir, scene_file, warnings));
 }
+
+std::unique_ptr<sim::FeatureCamera> makeRenderedFeatureCamera(const sim::Scenario& scenario,
+                                                              const vision::Scene& scene) {
+  static const auto make = moduleFunction(&episervo_media_make_feature_camera, "episervo_media_make_feature_camera");
+  return std::unique_ptr<sim::FeatureCamera>(make(scenario, scene));
+}
+
+sim::FeatureCameraFactory renderedFeatureCameras() { return &makeRenderedFeatureCamera; }
 
 }  // namespace app
 }  // namespace episervo
