@@ -1,5 +1,6 @@
 #include "episervo/sim/faults.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -111,10 +112,11 @@ bool FrozenImageMonitor::update(const double* data, std::size_t n, const geometr
     has_previous_ = true;
     return false;
   }
-  if (min_translation_ == 0.0 && min_rotation_ == 0.0)
-    return pose.x != content_pose_.x || pose.z != content_pose_.z || pose.phi != content_pose_.phi;
-  return std::hypot(pose.x - content_pose_.x, pose.z - content_pose_.z) > min_translation_ ||
-         std::fabs(pose.phi - content_pose_.phi) > min_rotation_;
+  // Moved: beyond the rounding of the integration (a zero command still re-wraps phi by an ulp: an
+  // exact comparison refused every later frame of a noise-free robot at rest, which then never moved).
+  constexpr double kRounding = 1e-9;  // [m], [rad]
+  return std::hypot(pose.x - content_pose_.x, pose.z - content_pose_.z) > std::max(min_translation_, kRounding) ||
+         std::fabs(pose.phi - content_pose_.phi) > std::max(min_rotation_, kRounding);
 }
 
 bool FrozenImageMonitor::update(const vision::Correspondences& m, const geometry::Pose2& pose) {

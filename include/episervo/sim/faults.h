@@ -119,7 +119,8 @@ public:
   /// Room for frames of up to \p n values, so that update() allocates nothing.
   void reserve(std::size_t n) { previous_.reserve(n); }
   /// The motion below which an identical frame is not stale: a translation up to \p translation_m [m]
-  /// and a rotation up to \p rotation_rad [rad] (default 0, 0: any motion). Detected features sit on
+  /// and a rotation up to \p rotation_rad [rad] (default 0, 0: any motion beyond 1e-9 m or rad, the
+  /// rounding of the integration). Detected features sit on
   /// the pixel grid, so a rendered view after a sub-pixel motion gives the same features (images source).
   void setMinimumMotion(double translation_m, double rotation_rad) {
     min_translation_ = translation_m;

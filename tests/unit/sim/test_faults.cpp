@@ -187,6 +187,19 @@ TEST(FrozenImageMonitor, StaleOnlyWhenTheRobotMovedSinceTheImageFirstAppeared) {
   EXPECT_FALSE(monitor.update(b, 2, p1));
 }
 
+// A robot at rest whose heading the integration re-wraps by one ulp (a zero command) has not moved:
+// the exact comparison refused every later noise-free frame and the robot held forever (fov_room
+// sweep, trials 169 and 173: lost at their starts). 1 mm of motion with the same image is frozen.
+TEST(FrozenImageMonitor, ARoundingOfThePoseIsNoMotion) {
+  sim::FrozenImageMonitor monitor;
+  const double a[2] = {326.0, 106.9};
+  const episervo::geometry::Pose2 p0{-3.748603981011108, -21.047041795521363, 0.3214906874978491};
+  const episervo::geometry::Pose2 ulp{p0.x, p0.z, std::nextafter(p0.phi, 1.0)};
+  EXPECT_FALSE(monitor.update(a, 2, p0));
+  EXPECT_FALSE(monitor.update(a, 2, ulp));
+  EXPECT_TRUE(monitor.update(a, 2, {p0.x, p0.z + 1e-3, p0.phi}));
+}
+
 TEST(FaultNames, BitsAndCounts) {
   EXPECT_STREQ(sim::faultName(0), "");
   EXPECT_STREQ(sim::faultName(sim::kFaultDropped | sim::kFaultJittered), "dropped");
