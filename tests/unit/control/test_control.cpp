@@ -9,18 +9,14 @@
 #include "episervo/control/laws.h"
 #include "episervo/control/references.h"
 #include "episervo/geometry/epipoles.h"
+#include "analytic_measurement.h"
 
 namespace ctl = episervo::control;
 namespace geo = episervo::geometry;
 
 namespace {
 constexpr double kAlpha = 600.0;
-ctl::EpipoleMeasurement measure(const geo::Pose2& p) {
-  ctl::EpipoleMeasurement m;
-  m.e = geo::analyticEpipoles(p, kAlpha);
-  m.branch = geo::analyticBranch(p);
-  return m;
-}
+using episervo::test::measure;  // analytic_measurement.h
 }  // namespace
 
 TEST(References, Eq18OppositeSignsAndZeroAfterT) {

@@ -11,6 +11,7 @@
 #include "episervo/geometry/epipoles.h"
 #include "episervo/robot/unicycle.h"
 #include "episervo/common/random.h"
+#include "analytic_measurement.h"
 
 namespace ctl = episervo::control;
 namespace geo = episervo::geometry;
@@ -19,12 +20,7 @@ namespace {
 constexpr double kAlpha = 600.0;
 constexpr double kDeg = M_PI / 180.0;
 
-ctl::EpipoleMeasurement measure(const geo::Pose2& p, double alpha = kAlpha) {
-  ctl::EpipoleMeasurement m;
-  m.e = geo::analyticEpipoles(p, alpha);
-  m.branch = geo::analyticBranch(p);
-  return m;
-}
+using episervo::test::measure;  // analytic_measurement.h
 
 ctl::EpipolarSmcParams fovParams() {
   ctl::EpipolarSmcParams p;

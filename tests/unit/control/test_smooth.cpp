@@ -11,6 +11,7 @@
 #include "episervo/geometry/epipoles.h"
 #include "episervo/robot/actuator.h"
 #include "episervo/robot/unicycle.h"
+#include "analytic_measurement.h"
 
 namespace ctl = episervo::control;
 namespace geo = episervo::geometry;
@@ -20,12 +21,7 @@ namespace {
 constexpr double kAlpha = 600.0;
 constexpr double kDeg = M_PI / 180.0;
 
-ctl::EpipoleMeasurement measure(const geo::Pose2& p, double alpha = kAlpha) {
-  ctl::EpipoleMeasurement m;
-  m.e = geo::analyticEpipoles(p, alpha);
-  m.branch = geo::analyticBranch(p);
-  return m;
-}
+using episervo::test::measure;  // analytic_measurement.h
 
 /// The scalar loop of one (14) channel with the true gain rho times the believed one, sampled
 /// over T (the command held over the period): s_{j+1} = s_j + rho T (-k s_j - k_sm sat(s_j / Phi)).
