@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "episervo/app/atomic_output_dir.h"
 #include "episervo/app/run_folder.h"
@@ -50,7 +52,9 @@ int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err,
                 sim::Scenario* scenario_out) {
   return withExitStatus(err, [&]() -> int {
     io::KeyOrigins origins;
-    const sim::Scenario scenario = io::loadScenario(options.scenario_path, options.overrides, origins);
+    std::vector<std::string> notes;
+    const sim::Scenario scenario = io::loadScenario(options.scenario_path, options.overrides, origins, notes);
+    for (const auto& note : notes) err << "episervo: warning: " << note << "\n";
     const vision::Scene scene = io::loadScenarioScene(scenario, origins, options.scenario_path);
     RunResult run;
     try {

@@ -396,6 +396,8 @@ public:
 
   Scenario& scenario() { return scenario_; }
   const std::map<std::string, Origin>& origins() const { return origins_; }
+  /// The key back at its default's provenance (absent from origins()), after the caller reset its value.
+  void forget(const std::string& name) { origins_.erase(name); }
 
   /// Applies the map \p value found at \p where (the document root has an empty key).
   void apply(const YamlValue& value, const Location& where) {
@@ -476,11 +478,41 @@ private:
   std::map<std::string, Origin> origins_;
 };
 
+/// `--set epipoles.source=analytic` (or `images`) on a file that gives its estimated epipoles pixel
+/// noise or outliers: the override chooses the measurement, and the file's noise, which that source
+/// does not apply, is set to 0 with a note naming where the file gave it. Where the file alone, or
+/// the overrides alone, set both (\p file_source: the source after the file), the contradiction stays
+/// validate()'s error.
+void dropNoiseOverriddenBySource(ScenarioBuilder& builder, sim::EpipolesConfig::Source file_source,
+                                 std::vector<std::string>& notes) {
+  Scenario& sc = builder.scenario();
+  const auto source = builder.origins().find("epipoles.source");
+  if (source == builder.origins().end() || !isOverrideOrigin(source->second.file)) return;
+  if (sc.epipoles.source == sim::EpipolesConfig::Source::Estimated || sc.epipoles.source == file_source) return;
+  const std::string source_name = sc.epipoles.source == sim::EpipolesConfig::Source::Analytic ? "analytic" : "images";
+  const auto drop = [&](const char* key, double& value, const char* what) {
+    const auto it = builder.origins().find(key);
+    if (value == 0.0 || it == builder.origins().end() || isOverrideOrigin(it->second.file)) return;
+    notes.push_back(it->second.file + ":" + std::to_string(it->second.line) + ": " + key + ": " + what + " " +
+                    common::show(value) + " not applied: " + source->second.file + " (" + source_name +
+                    " epipoles take no added image noise)");
+    value = 0.0;
+    builder.forget(key);
+  };
+  drop("camera.noise_px", sc.camera.noise.sigma_px, "pixel noise");
+  drop("camera.outlier_ratio", sc.camera.noise.outlier_ratio, "outlier ratio");
+}
+
 }  // namespace
 
 sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   KeyOrigins origins;
   return loadScenario(path, overrides, origins);
+}
+
+sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins) {
+  std::vector<std::string> notes;
+  return loadScenario(path, overrides, origins, notes);
 }
 
 std::string scenarioKeyOf(const sim::Scenario& scenario, const ConfigError& error) {
@@ -498,7 +530,9 @@ InputError locateConfigError(const ConfigError& e, const std::string& path, cons
                                           "` in the file or with --set)");
 }
 
-sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins) {
+sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins,
+                           std::vector<std::string>& notes) {
+  notes.clear();
   ScenarioBuilder builder(keyTable());
   Scenario& scenario = builder.scenario();
   scenario.name = fs::path(path).stem().string();
@@ -513,7 +547,9 @@ sim::Scenario loadScenario(const std::string& path, const std::vector<std::strin
     scenario.scene = resolvePath(scenario.scene, fs::path(path).parent_path().string());
   }
 
+  const sim::EpipolesConfig::Source file_source = scenario.epipoles.source;
   for (const auto& text : overrides) builder.applyOverride(text);
+  dropNoiseOverriddenBySource(builder, file_source, notes);
   const Origin* scene_origin = sceneSetBy();
   if (scene_origin != nullptr && isOverrideOrigin(scene_origin->file) && !scenario.scene.empty()) {
     scenario.scene = resolvePath(scenario.scene, fs::current_path().string());

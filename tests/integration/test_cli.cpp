@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -267,6 +268,34 @@ TEST_F(Cli, EveryShippedScenarioRunsAndConverges) {
     EXPECT_FALSE(j["passed_target"].get<bool>()) << e.path();
   }
   EXPECT_GE(n, 11);
+}
+
+// The analytic path of the default scenario is one override away (README "The two commands"): the
+// default's pixel noise, given for its estimated epipoles, is not applied, and the run says so once,
+// naming the file, line and key. (Images off to keep the test short: they do not depend on the source.)
+TEST_F(Cli, TheDefaultScenarioRunsAnalyticWithOneSet) {
+  const std::string scenario = (fs::path(EPISERVO_SOURCE_DIR) / "config" / "scenarios" / "default.yaml").string();
+  const Result r = runEpiservo("run " + scenario +
+                               " --set epipoles.source=analytic --set output.images=off --set output.plots=false "
+                               "--no-progress --out " +
+                               out());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string warning = "episervo: warning: " + scenario + ":";
+  const auto at = r.output.find(warning);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": camera.noise_px: pixel noise 0.5 not applied: --set epipoles.source=analytic", at),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find(warning, at + 1), std::string::npos) << "one warning only:\n" << r.output;
+  std::ifstream resolved(out() + "/config.resolved.yaml");
+  const std::string text((std::istreambuf_iterator<char>(resolved)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\n  noise_px: 0 "), std::string::npos);
+  EXPECT_NE(text.find("\n  source: analytic "), std::string::npos);
+  std::ifstream js(out() + "/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  // Analytic epipoles on the default start converge far inside the default's 3 cm bound (README).
+  EXPECT_LT(std::abs(j["final"]["x_m"].get<double>()), 1e-3);
 }
 
 }  // namespace

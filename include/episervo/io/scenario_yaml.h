@@ -58,6 +58,15 @@ using KeyOrigins = std::map<std::string, KeyOrigin>;
 /// later (by the simulation, e.g. about the scene) can still name the file and line.
 sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins);
 
+/// loadScenario() that also returns, in \p notes (one line each, `file:line: key: ...`), what it did
+/// that no file or override said. One rule does that: an override of `epipoles.source` to `analytic`
+/// or `images` on a file that gives pixel noise or outliers (`camera.noise_px`, `camera.outlier_ratio`)
+/// sets them to 0 (those sources add no image noise), so that `--set epipoles.source=analytic` alone
+/// turns a noisy scenario into its analytic run. Both set in the file, or both by overrides, remain an
+/// error. The run command prints the notes as warnings.
+sim::Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, KeyOrigins& origins,
+                           std::vector<std::string>& notes);
+
 /// The InputError for a ConfigError about a scenario loaded from \p path: at the line where
 /// its key was set, or at the file with line 0 when the key was left at its default.
 InputError locateConfigError(const ConfigError& error, const std::string& path, const KeyOrigins& origins);

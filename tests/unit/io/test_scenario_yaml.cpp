@@ -474,6 +474,58 @@ TEST(Validate, NoiseAndOutliersNeedTheEstimatedSource) {
   EXPECT_THROW(s.validate(), episervo::ConfigError);
 }
 
+// `--set epipoles.source=analytic` on a noisy estimated scenario (the default scenario's analytic path,
+// README "The two commands"): the file's noise and outliers are not applied, each with a note that
+// names the file, line and key; the contradiction set in one place stays refused.
+TEST(Overrides, AnalyticSourceOverrideDropsTheFilesNoiseWithANote) {
+  const std::string path = scratchFile("noisy_estimated.yaml",
+                                       "scene: scene.yaml\n"
+                                       "camera:\n"
+                                       "  noise_px: 0.5\n"
+                                       "  outlier_ratio: 0.2\n"
+                                       "epipoles:\n"
+                                       "  source: estimated\n");
+  std::ofstream(fs::path(path).parent_path() / "scene.yaml") << "landmarks: [[0, 0, 5], [1, 0, 6]]\n";
+  for (const char* source : {"analytic", "images"}) {
+    io::KeyOrigins origins;
+    std::vector<std::string> notes;
+    const sim::Scenario s = io::loadScenario(path, {std::string("epipoles.source=") + source}, origins, notes);
+    EXPECT_EQ(s.camera.noise.sigma_px, 0.0) << source;
+    EXPECT_EQ(s.camera.noise.outlier_ratio, 0.0) << source;
+    ASSERT_EQ(notes.size(), 2u) << source;
+    EXPECT_EQ(notes[0].rfind(path + ":3: camera.noise_px: pixel noise 0.5 not applied: --set epipoles.source=", 0), 0u)
+        << notes[0];
+    EXPECT_EQ(notes[1].rfind(path + ":4: camera.outlier_ratio: outlier ratio 0.2 not applied", 0), 0u) << notes[1];
+    EXPECT_EQ(origins.count("camera.noise_px"), 0u) << "the dropped key is back at its default";
+  }
+  // An estimated override keeps the noise, with no note.
+  io::KeyOrigins origins;
+  std::vector<std::string> notes;
+  const sim::Scenario estimated = io::loadScenario(path, {"epipoles.source=estimated"}, origins, notes);
+  EXPECT_EQ(estimated.camera.noise.sigma_px, 0.5);
+  EXPECT_TRUE(notes.empty());
+  // Noise set by an override too: the two overrides contradict each other, refused at the noise's --set.
+  try {
+    io::loadScenario(path, {"epipoles.source=analytic", "camera.noise_px=1"});
+    FAIL() << "noise and analytic epipoles, both from overrides, were accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "camera.noise_px");
+    EXPECT_EQ(e.file(), "--set camera.noise_px=1");
+  }
+}
+
+TEST(Overrides, AFileThatSetsNoiseAndAnalyticEpipolesIsStillRefused) {
+  const std::string path =
+      scratchFile("noisy_analytic.yaml", "camera:\n  noise_px: 0.5\nepipoles:\n  source: analytic\n");
+  try {
+    io::loadScenario(path, {"epipoles.source=analytic"});  // restating the file's source changes nothing
+    FAIL() << "a file with noise and analytic epipoles was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "camera.noise_px");
+    EXPECT_EQ(e.line(), 2);
+  }
+}
+
 TEST(Overrides, LaterOverridesWin) {
   const sim::Scenario s =
       io::loadScenario(dataPath("good/scenario_empty.yaml"), {"controller.kc=1", "controller.kc=2"});
