@@ -20,6 +20,7 @@ epipoles:
   source: estimated
   estimator: planar_ransac
   handover: resection
+  filter_tau_s: 0.3    # low-pass of the epipoles' bearings: v's total variation 5x lower (README, Filtering the epipoles)
 controller:
   focal_mm: 6.0
   d_m: 12.0

@@ -90,6 +90,7 @@ void EpipolesConfig::validate() const {
                       "expected a number in (0, 1], got " + show(handover_distance));
   common::requirePositive(resection_threshold_px, "EpipolesConfig::resection_threshold_px");
   common::requirePositive(resection_max_rms_px, "EpipolesConfig::resection_max_rms_px");
+  common::requireNonNegative(filter_tau_s, "EpipolesConfig::filter_tau_s");
 }
 
 void ControllerConfig::validate() const {

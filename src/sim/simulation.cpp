@@ -47,7 +47,9 @@ const Scenario& validated(const Scenario& scenario) {
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario, const vision::Scene* scene, const FeatureCameraFactory& cameras)
-    : scenario_(validated(scenario)), actuator_(scenario_.robot.limits, scenario_.sim.dt_s) {
+    : scenario_(validated(scenario)),
+      actuator_(scenario_.robot.limits, scenario_.sim.dt_s),
+      filter_(scenario_.epipoles.filter_tau_s, scenario_.camera.alphaX()) {
   controller_ = makeController(scenario_);
   pose_ = scenario_.robot.initial_pose;
   steps_ = static_cast<long>(std::floor(scenario_.sim.duration_s / scenario_.sim.dt_s + 1e-9)) + 1;
@@ -74,6 +76,7 @@ bool Simulation::measure(long k) {
   if (!framed()) {
     source_->measure(pose_, measurement_, estimate_, nullptr);
     measurement_.time_s = t;
+    filterEpipoles(t);
     return true;
   }
   // Frame j is due at t_j = j / rate (+ jitter); it is taken at the first control period k dt >= t_j.
@@ -89,6 +92,7 @@ bool Simulation::measure(long k) {
     return false;
   }
   source_->measure(pose_, measurement_, estimate_, faults_.get());
+  filterEpipoles(t);
   // Degenerate and nothing else: a model that does not fit its own points (outliers) says
   // nothing about the parallax, and a rotation-only frame measured the heading.
   // A frame the hand-over measured from the resected pose is not refused.
@@ -100,6 +104,13 @@ bool Simulation::measure(long k) {
   if (f.nan) measurement_.e.ecx = std::numeric_limits<double>::quiet_NaN();
   if (!f.frozen) measurement_.time_s = t;  // the frame's time (a frozen frame repeats an older one)
   return true;
+}
+
+void Simulation::filterEpipoles(double t) {
+  // A refused or rotation-only frame has no epipoles to filter; the state waits for the next one.
+  if (!filter_.enabled() || !measurement_.valid || measurement_.rotation_only) return;
+  if (!std::isfinite(measurement_.e.ecx) || !std::isfinite(measurement_.e.etx)) return;
+  filter_.update(t, measurement_.e);
 }
 
 bool Simulation::step(StepRecord& r) {

@@ -298,6 +298,53 @@ TEST_F(Cli, TheDefaultScenarioRunsAnalyticWithOneSet) {
   EXPECT_LT(std::abs(j["final"]["x_m"].get<double>()), 1e-3);
 }
 
+/// Total variation of column \p col of a run's log.csv over rows with t_s < \p until [its unit].
+double totalVariation(const std::string& log, const std::string& col, double until) {
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = [&] {
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
+    return cols;
+  }();
+  const auto index = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t it = index("t_s"), ic = index(col);
+  double tv = 0.0, last = std::nan("");
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (std::stod(cells.at(it)) >= until) break;
+    const double v = std::stod(cells.at(ic));
+    if (!std::isnan(last)) tv += std::fabs(v - last);
+    last = v;
+  }
+  return tv;
+}
+
+// epipoles.filter_tau_s on the default scenario (room, sigma = 0.5 px, 30 Hz): the noise that (14)
+// passes to v is what the filter removes. A first-order filter at g = 1 - exp(-(1/30) / 0.3) = 0.105
+// leaves sqrt(g / (2 - g)) = 0.24 of white noise's amplitude and g / sqrt(2 - g) = 0.076 of its
+// frame-to-frame steps, so the total variation of v over step 1 (the first 60 s, noise-dominated: the
+// motion itself varies v by about 1 m/s) must fall by well over 3x; measured 5.5x (README).
+TEST_F(Cli, FilteringTheEpipolesCalmsTheCommandsOfTheDefaultScenario) {
+  const std::string scenario = (fs::path(EPISERVO_SOURCE_DIR) / "config" / "scenarios" / "default.yaml").string();
+  double tv[2];
+  for (int filtered = 0; filtered < 2; ++filtered) {
+    const std::string o = out() + std::to_string(filtered);
+    const Result r = runEpiservo("run " + scenario + " --set output.images=off --set output.plots=false " +
+                                 "--set sim.duration_s=60 --set epipoles.filter_tau_s=" + (filtered ? "0.3" : "0") +
+                                 " --no-progress --out " + o);
+    ASSERT_EQ(r.status, 0) << r.output;
+    tv[filtered] = totalVariation(o + "/log.csv", "v_cmd_mps", 60.0);
+  }
+  EXPECT_GT(tv[0], 3.0 * tv[1]) << "total variation of v: " << tv[0] << " m/s unfiltered, " << tv[1] << " filtered";
+}
+
 }  // namespace
 
 // Start-up (issue 16, README "Performance"): a run without images does not load the media module

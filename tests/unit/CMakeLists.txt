@@ -15,5 +15,5 @@ add_subdirectory(io)
 add_subdirectory(alloc)
 # The seams of the simulation: the controller registry and interface, the measurement sources.
 episervo_add_gtest(episervo_sim_tests
-  SOURCES sim/test_seams.cpp sim/test_outcome.cpp sim/test_images_source.cpp
+  SOURCES sim/test_seams.cpp sim/test_outcome.cpp sim/test_images_source.cpp sim/test_epipole_filter.cpp
   LIBS episervo_io)

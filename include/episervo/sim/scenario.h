@@ -71,6 +71,9 @@ struct EpipolesConfig {
   double handover_distance = 0.2;       ///< hand over below this resected distance [initial distances], in (0, 1]
   double resection_threshold_px = 4.0;  ///< resection inlier threshold (reprojection error) [px]; 3/4 of it for the reconstruction's Sampson distance; > 0
   double resection_max_rms_px = 3.0;    ///< refuse a resection whose inliers' RMS reprojection error exceeds this [px], > 0
+  /// Time constant of the first-order filter of the measured epipoles' bearings (sim/epipole_filter.h) [s];
+  /// 0: off (the epipoles as measured), >= 0.
+  double filter_tau_s = 0.0;
   void validate() const;
 };
 

@@ -32,6 +32,7 @@
 #include "episervo/control/controller.h"
 #include "episervo/control/epipolar_smc_params.h"
 #include "episervo/robot/actuator.h"
+#include "episervo/sim/epipole_filter.h"
 #include "episervo/sim/faults.h"
 #include "episervo/sim/feature_camera.h"
 #include "episervo/sim/measurement_source.h"
@@ -110,6 +111,9 @@ private:
  double last_measured_t_ = 0.0;  ///< time both epipoles were last measured (StepRecord::held_s) [s]
  std::unique_ptr<FaultInjector> faults_;
  std::uint32_t frame_faults_ = 0;  ///< FaultBit bits of the frame at this step
+ EpipoleFilter filter_;            ///< epipoles.filter_tau_s (off at 0)
+ /// Filters the epipoles of an accepted measurement taken at \p t (filter_).
+ void filterEpipoles(double t);
 };
 
 }  // namespace sim

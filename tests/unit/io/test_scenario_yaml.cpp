@@ -114,6 +114,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.epipoles.handover_distance, b.epipoles.handover_distance);
   EXPECT_EQ(a.epipoles.resection_threshold_px, b.epipoles.resection_threshold_px);
   EXPECT_EQ(a.epipoles.resection_max_rms_px, b.epipoles.resection_max_rms_px);
+  EXPECT_EQ(a.epipoles.filter_tau_s, b.epipoles.filter_tau_s);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
   EXPECT_EQ(a.sim.passed_target_m, b.sim.passed_target_m);
@@ -293,6 +294,7 @@ TEST(LoadScenario, FullFileSetsEveryKey) {
   EXPECT_EQ(s.epipoles.source, sim::EpipolesConfig::Source::Estimated);
   EXPECT_EQ(s.epipoles.estimator.method, "usac_magsac");
   EXPECT_EQ(s.epipoles.estimator.min_points, 12);
+  EXPECT_EQ(s.epipoles.filter_tau_s, 0.25);
   EXPECT_EQ(s.sim.converged_x_m, 0.02);
   EXPECT_EQ(s.sim.seed, 18446744073709551615ull);
   EXPECT_EQ(s.output.images, sim::OutputConfig::Images::EveryN);
@@ -386,9 +388,9 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 41 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
+  // name, scene + robot 6 + camera 6 + epipoles 16 + controller 41 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
   // output 5 + faults 11 + features 3
-  EXPECT_EQ(docs.size(), 97u);
+  EXPECT_EQ(docs.size(), 98u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;
