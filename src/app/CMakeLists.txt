@@ -6,6 +6,7 @@ target_sources(episervo_app PRIVATE
   run_command.cpp
   sweep_command.cpp sweep_trial.cpp sweep_results.cpp
   merge_command.cpp
+  compare_command.cpp compare_report.cpp
   reproduce_command.cpp reproduce_cases.cpp reproduce_report.cpp reproduce_index.cpp
   keys_command.cpp plot_command.cpp
   plots.cpp gnuplot.cpp

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "episervo/app/atomic_output_dir.h"
+#include "episervo/app/compare_command.h"
 #include "episervo/app/interrupt.h"
 #include "episervo/app/keys_command.h"
 #include "episervo/app/merge_command.h"
@@ -66,6 +67,29 @@ struct SweepArguments {
   }
 };
 
+struct CompareArguments {
+  app::CompareOptions options;
+  bool no_progress = false;
+  CLI::App* command = nullptr;
+
+  explicit CompareArguments(CLI::App& cli) {
+    command = cli.add_subcommand(
+        "compare", "Run several controllers on the same trials; writes compare.md, compare.csv, figures/");
+    command->add_option("COMPARE", options.compare_path, "comparison file (YAML)")->required();
+    command->add_option("--out", options.out_dir, "output directory (default: out/<name>)");
+    command->add_option("--jobs,-j", options.jobs, "worker threads (default: the number of cores)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--set", options.overrides, "override a key for every controller (repeatable)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    command->add_flag("--no-progress", no_progress, "no progress output");
+  }
+  int execute() {
+    options.progress = !no_progress;
+    return app::runCompare(options, std::cout, std::cerr);
+  }
+};
+
 struct MergeArguments {
   app::MergeOptions options;
   CLI::App* command = nullptr;
@@ -121,6 +145,7 @@ int main(int argc, char** argv) {
   RunArguments run(cli);
   SweepArguments sweep(cli);
   MergeArguments merge(cli);
+  CompareArguments compare(cli);
   ReproduceArguments reproduce(cli);
   PlotArguments plot(cli);
   CLI::App* keys = cli.add_subcommand("keys", "Print every scenario key with its default, unit and meaning (Markdown)");
@@ -139,6 +164,7 @@ int main(int argc, char** argv) {
   if (*run.command) return run.execute();
   if (*sweep.command) return sweep.execute();
   if (*merge.command) return merge.execute();
+  if (*compare.command) return compare.execute();
   if (*reproduce.command) return reproduce.execute();
   if (*plot.command) return plot.execute();
   if (*keys) return app::printKeys(std::cout);

@@ -639,5 +639,46 @@ void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std:
   runGnuplotOrClean(options, script, s, prefix, expected);
 }
 
+void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
+                  const std::vector<std::size_t>& totals, const CdfPlotText& text, const std::string& out_prefix,
+                  const PlotOptions& options) {
+  if (series.empty() || labels.size() != series.size() || totals.size() != series.size())
+    throw std::invalid_argument("plots: writeCdfPlot needs series, and one label and one total per series");
+  if (out_prefix.empty()) throw std::invalid_argument("plots: writeCdfPlot needs an output prefix");
+  const std::string formats = formatsSetting(options);
+  const std::string script = findPlotScript("plot-cdf.gp", options);
+  const fs::path prefix = fs::absolute(out_prefix);
+  std::error_code ec;
+  if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path(), ec);
+  if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
+  TempDir tmp;
+  const std::size_t n = series.size();
+  std::vector<std::string> s = {"n_series=" + std::to_string(n),
+                                "array DATA[" + std::to_string(n) + "]",
+                                "array LABEL[" + std::to_string(n) + "]",
+                                "out_prefix=" + gpString(prefix.string()),
+                                "formats=" + gpString(formats),
+                                "xlabel=" + gpString(text.xlabel),
+                                "title=" + gpString(text.title),
+                                "xmin=" + gpNumber(text.xmin),
+                                "bound=" + gpNumber(text.bound)};
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> v = series[i];
+    std::sort(v.begin(), v.end());
+    const std::string data = (fs::path(tmp.path()) / ("cdf-" + std::to_string(i + 1) + ".csv")).string();
+    std::ofstream f(data);
+    for (std::size_t k = 0; k < v.size(); ++k)
+      f << gpNumber(v[k]) << "," << gpNumber(static_cast<double>(k + 1) / static_cast<double>(std::max<std::size_t>(totals[i], 1)))
+        << "\n";
+    if (v.empty()) f << "nan,nan\n";  // gnuplot refuses an empty file
+    if (!f) throw std::runtime_error("plots: cannot write '" + data + "'");
+    s.push_back("DATA[" + std::to_string(i + 1) + "]=" + gpString(data));
+    s.push_back("LABEL[" + std::to_string(i + 1) + "]=" + gpString(labels[i]));
+  }
+  std::vector<std::string> expected;
+  for (const std::string& e : formatList(options)) expected.push_back(prefix.string() + "." + e);
+  runGnuplotOrClean(options, script, s, prefix, expected);
+}
+
 }  // namespace app
 }  // namespace episervo

@@ -50,11 +50,7 @@ Percentiles percentiles(std::vector<double> v) {
   Percentiles p;
   if (v.empty()) return p;
   std::sort(v.begin(), v.end());
-  const auto rank = [&](double q) {
-    const double r = std::ceil(q / 100.0 * static_cast<double>(v.size()));
-    const std::size_t i = r < 1.0 ? 0 : static_cast<std::size_t>(r) - 1;
-    return v[std::min(i, v.size() - 1)];
-  };
+  const auto rank = [&](double q) { return nearestRank(v, q); };
   p.any = true;
   p.p50 = rank(50);
   p.p90 = rank(90);
@@ -135,6 +131,12 @@ std::string summaryText(const io::SweepDefinition& s, const SweepShard& shard, c
 }
 
 }  // namespace
+
+double nearestRank(const std::vector<double>& sorted, double percent) {
+  const double r = std::ceil(percent / 100.0 * static_cast<double>(sorted.size()));
+  const std::size_t i = r < 1.0 ? 0 : static_cast<std::size_t>(r) - 1;
+  return sorted[std::min(i, sorted.size() - 1)];
+}
 
 Json definitionJson(const io::SweepDefinition& s) {
   Json j;

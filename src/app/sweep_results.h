@@ -60,6 +60,10 @@ std::vector<std::pair<std::string, std::uint64_t>> countOutcomes(const io::Sweep
 
 /// `4 converged, 2 lateral_only`: the outcomes that occurred, for the console line.
 std::string outcomesText(const io::SweepDefinition& s, const Rows& rows);
+/// The nearest-rank percentile of \p sorted (ascending, not empty): the smallest value with at least
+/// \p percent % of the values at or below it.
+double nearestRank(const std::vector<double>& sorted, double percent);
+
 /// `12.5%`.
 std::string percentText(std::uint64_t part, std::uint64_t whole);
 

@@ -219,15 +219,8 @@ std::string readBase(const SweepDocument& d) {
   return base;
 }
 
-void readSet(const SweepDocument& d, const std::vector<std::string>& names, SweepDefinition& sweep) {
-  const YamlEntry* e = d.doc.find("set");
-  if (!e) return;
-  const Location set_at = d.at("set");
-  expectMap(e->value, set_at);
-  for (const auto& entry : e->value.entries) {
-    checkScenarioKey(entry.key, set_at.child(entry.key, entry.key_line), names);
-    sweep.set.push_back(SweepSetting{entry.key, overrideValue(entry.key, entry.value, d.dir), entry.key_line});
-  }
+void readSet(const SweepDocument& d, SweepDefinition& sweep) {
+  if (const YamlEntry* e = d.doc.find("set")) sweep.set = readSettings(e->value, d.at("set"), d.dir.string());
 }
 
 /// Reads `vary` into \p sweep; returns, per entry, the lines of its bounds or choices.
@@ -251,26 +244,7 @@ std::vector<std::vector<int>> readVary(const SweepDocument& d, const std::vector
   return lines;
 }
 
-SweepCriteria readSuccess(const SweepDocument& d) {
-  const YamlEntry* e = d.doc.find("success");
-  const Location s_at = d.at("success");
-  expectMap(e->value, s_at);
-  checkKeys(e->value, s_at, {"max_abs_x_m", "max_abs_phi_deg", "max_abs_z_m"});
-  requireKey(e->value, s_at, "max_abs_x_m");
-  requireKey(e->value, s_at, "max_abs_phi_deg");
-  const auto positive = [&](const std::string& name) {
-    const YamlEntry* c = e->value.find(name);
-    const Location c_at = s_at.child(name, c->key_line);
-    const double v = readNumber(c->value, c_at);
-    if (!(v > 0.0)) fail(c_at, "expected a number > 0, got " + c->value.scalar);
-    return v;
-  };
-  SweepCriteria success;
-  success.max_abs_x_m = positive("max_abs_x_m");
-  success.max_abs_phi_deg = positive("max_abs_phi_deg");
-  if (e->value.find("max_abs_z_m")) success.max_abs_z_m = positive("max_abs_z_m");
-  return success;
-}
+SweepCriteria readSuccess(const SweepDocument& d) { return readCriteria(d.doc.find("success")->value, d.at("success")); }
 
 /// The base scenario with the `set` overrides (a failure is the `set` entry's); returns its hash.
 std::string probeBase(const SweepDefinition& sweep) {
@@ -311,6 +285,36 @@ void probeVary(const SweepDefinition& sweep, const std::vector<std::vector<int>>
 
 }  // namespace
 
+std::vector<SweepSetting> readSettings(const YamlValue& map, const Location& at, const std::string& dir) {
+  expectMap(map, at);
+  const std::vector<std::string> names = scenarioKeyNames();
+  std::vector<SweepSetting> settings;
+  for (const auto& entry : map.entries) {
+    checkScenarioKey(entry.key, at.child(entry.key, entry.key_line), names);
+    settings.push_back(SweepSetting{entry.key, overrideValue(entry.key, entry.value, dir), entry.key_line});
+  }
+  return settings;
+}
+
+SweepCriteria readCriteria(const YamlValue& map, const Location& s_at) {
+  expectMap(map, s_at);
+  checkKeys(map, s_at, {"max_abs_x_m", "max_abs_phi_deg", "max_abs_z_m"});
+  requireKey(map, s_at, "max_abs_x_m");
+  requireKey(map, s_at, "max_abs_phi_deg");
+  const auto positive = [&](const std::string& name) {
+    const YamlEntry* c = map.find(name);
+    const Location c_at = s_at.child(name, c->key_line);
+    const double v = readNumber(c->value, c_at);
+    if (!(v > 0.0)) fail(c_at, "expected a number > 0, got " + c->value.scalar);
+    return v;
+  };
+  SweepCriteria success;
+  success.max_abs_x_m = positive("max_abs_x_m");
+  success.max_abs_phi_deg = positive("max_abs_phi_deg");
+  if (map.find("max_abs_z_m")) success.max_abs_z_m = positive("max_abs_z_m");
+  return success;
+}
+
 SweepDefinition loadSweep(const std::string& path) {
   SweepDocument d{parseYamlFile(path), Location{}, fs::path(path).parent_path()};
   d.root = Location{path, "", d.doc.line};
@@ -332,7 +336,7 @@ SweepDefinition loadSweep(const std::string& path) {
   if (const YamlEntry* e = d.doc.find("seed")) sweep.seed = readUnsigned(e->value, d.at("seed"));
 
   const std::vector<std::string> names = scenarioKeyNames();
-  readSet(d, names, sweep);
+  readSet(d, sweep);
   const std::vector<std::vector<int>> probe_lines = readVary(d, names, sweep);
   sweep.success = readSuccess(d);
   sweep.base_hash = probeBase(sweep);

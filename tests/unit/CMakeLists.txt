@@ -17,3 +17,7 @@ add_subdirectory(alloc)
 episervo_add_gtest(episervo_sim_tests
   SOURCES sim/test_seams.cpp sim/test_outcome.cpp sim/test_images_source.cpp
   LIBS episervo_io)
+# The application's pure parts: `episervo compare`'s statistics and findings.
+episervo_add_gtest(episervo_app_unit_tests
+  SOURCES app/test_compare_report.cpp
+  LIBS episervo_app)

@@ -29,6 +29,8 @@
 /// PNGs use the `pngcairo` terminal when gnuplot has it, `png` otherwise.
 
 #include <array>
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -81,6 +83,22 @@ struct FovPlotCamera {
 void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,
                             const std::vector<std::array<double, 2>>& landmarks_xz, const FovPlotCamera& camera,
                             const std::string& out_prefix, const PlotOptions& options = PlotOptions());
+
+/// The texts of a distribution figure (writeCdfPlot()).
+struct CdfPlotText {
+  std::string xlabel = "value";
+  std::string title;
+  double xmin = 1e-4;          ///< the log axis starts here; smaller values are drawn at it
+  double bound = std::numeric_limits<double>::quiet_NaN();  ///< a dashed vertical line there (NaN: none)
+};
+
+/// The empirical distribution of a value per group (`episervo compare`: final |x| per controller):
+/// writes `<out_prefix>.png/.svg` with src/scripts/plot-cdf.gp, one step curve per series on a log x
+/// axis, the fraction of the \p totals[i] trials at or below each value (values missing from a series,
+/// such as runs that could not start, keep its curve below 1). Throws as writeComparisonPlots() does.
+void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
+                  const std::vector<std::size_t>& totals, const CdfPlotText& text, const std::string& out_prefix,
+                  const PlotOptions& options = PlotOptions());
 
 /// Full path of a plot script (`plot-run.gp`, `plot-compare.gp`), searched as described above.
 /// Throws std::runtime_error listing the places looked at when it is nowhere.

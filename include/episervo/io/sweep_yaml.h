@@ -82,6 +82,15 @@ struct SweepDefinition {
   SweepCriteria success;
 };
 
+/// The entries of a `set:` map (of a sweep or a comparison file, io/compare_yaml.h): each key a full
+/// dotted scenario key other than `sim.seed`, each value as override text (a relative `scene` path
+/// made absolute against \p dir). \throws InputError at the entry (with a "did you mean").
+std::vector<SweepSetting> readSettings(const YamlValue& map, const Location& at, const std::string& dir);
+
+/// A `success:` map: max_abs_x_m and max_abs_phi_deg (required), max_abs_z_m, each > 0.
+/// \throws InputError at the entry.
+SweepCriteria readCriteria(const YamlValue& map, const Location& at);
+
 /// Loads and validates the sweep file \p path: strict keys and types; every varied and set
 /// key must be a scenario key (with a "did you mean"); `sim.seed` may not be set or varied
 /// (it is derived per trial); a key may not appear twice; the base scenario must load with
