@@ -138,7 +138,8 @@ void probe(const CompareDefinition& c, std::size_t i, const std::string& pose) {
       if (e.key() == kTypeKey) throw InputError(c.file, ctrl.line, at + ".type", e.message());
       for (const SweepSetting& s : ctrl.set)
         if (e.key() == s.key) throw InputError(c.file, s.line, at + ".set." + s.key, e.message());
-      for (const SweepSetting& s : c.set) {
+      for (auto it = c.set.rbegin(); it != c.set.rend(); ++it) {  // the last entry of the key is the one in force
+        const SweepSetting& s = *it;
         if (e.key() != s.key) continue;
         if (s.line == 0) throw;  // a --set of the command line: its own error says so
         throw InputError(c.file, s.line, "set." + s.key, e.message());

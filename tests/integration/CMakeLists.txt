@@ -14,6 +14,11 @@ episervo_add_gtest(episervo_sweep_tests
   SOURCES test_sweep.cpp
   LIBS episervo_app nlohmann_json::nlohmann_json)
 add_dependencies(episervo_sweep_tests episervo)
+# episervo compare (issue 18): a tiny comparison end to end, bad comparison files.
+episervo_add_gtest(episervo_compare_tests
+  SOURCES test_compare.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(episervo_compare_tests episervo)
 episervo_add_gtest(episervo_plot_tests
   SOURCES test_plots.cpp
   LIBS episervo_app)
