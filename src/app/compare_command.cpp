@@ -53,8 +53,8 @@ std::string trialName(std::uint64_t k) {
 }
 
 std::string criterionText(const io::SweepCriteria& c) {
-  std::string t = "|x| <= " + io::formatNumber(c.max_abs_x_m) + " m, |phi| <= " + io::formatNumber(c.max_abs_phi_deg) +
-                  " deg";
+  std::string t =
+      "|x| <= " + io::formatNumber(c.max_abs_x_m) + " m, |phi| <= " + io::formatNumber(c.max_abs_phi_deg) + " deg";
   if (c.max_abs_z_m) t += ", |z| <= " + io::formatNumber(*c.max_abs_z_m) + " m";
   return t;
 }
@@ -195,7 +195,8 @@ Figures drawFigures(const io::CompareDefinition& c, const std::vector<CompareRow
 
 std::string markdown(const io::CompareDefinition& c, const std::vector<CompareRow>& rows,
                      const std::vector<ControllerStats>& stats, const std::vector<std::string>& found,
-                     const std::vector<geometry::Pose2>& starts, const Figures& figures, double wall, unsigned threads) {
+                     const std::vector<geometry::Pose2>& starts, const Figures& figures, double wall,
+                     unsigned threads) {
   std::ostringstream md;
   md << "# Comparison `" << c.name << "`\n\n";
   md << "Written " << todayUtc() << " by episervo " << versionText() << " from `" << c.file << "`.\n\n";
@@ -203,7 +204,8 @@ std::string markdown(const io::CompareDefinition& c, const std::vector<CompareRo
     md << "Trials: the first " << c.sweep.trials << " of the sweep `" << c.sweep_file << "` (seed " << c.sweep.seed
        << "), base `" << c.sweep.base << "`.\n";
   else
-    md << "Trials: " << c.starts.size() << " starts of the base `" << c.sweep.base << "` (seed " << c.sweep.seed << ").\n";
+    md << "Trials: " << c.starts.size() << " starts of the base `" << c.sweep.base << "` (seed " << c.sweep.seed
+       << ").\n";
   md << "Success: " << criterionText(c.sweep.success) << " at the end.\n";
   md << "Every trial's overrides, for every controller:";
   std::vector<io::SweepSetting> common = c.sweep.set;
@@ -216,8 +218,9 @@ std::string markdown(const io::CompareDefinition& c, const std::vector<CompareRo
     for (const auto& s : ctrl.set) md << ", `" << s.key << "=" << s.value << "`";
     md << "\n";
   }
-  md << "\n" << rows.size() << " runs in " << fixed(wall, 1) << " s on " << threads
-     << (threads == 1 ? " thread" : " threads") << ".\n\n## Results\n\n"
+  md << "\n"
+     << rows.size() << " runs in " << fixed(wall, 1) << " s on " << threads << (threads == 1 ? " thread" : " threads")
+     << ".\n\n## Results\n\n"
      << "Percentiles: nearest rank over the trials that ran; time to reach: the first time from which |x| and |φ| "
         "stay within sim.converged_x_m and sim.converged_phi_deg to the end (p50 over the trials that reached); "
         "reversals: sign changes of the applied v and ω outside a 1e-3 dead zone; time per step: wall time "
@@ -240,7 +243,8 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     if (dir_name.empty()) {
       const std::string folder = folderNameFrom(c.name);
       if (folder.empty())
-        throw InputError(c.file, 0, "name", "`" + c.name + "` makes no folder name; give a name with a letter or a digit, or --out DIR");
+        throw InputError(c.file, 0, "name",
+                         "`" + c.name + "` makes no folder name; give a name with a letter or a digit, or --out DIR");
       dir_name = (fs::path("out") / folder).string();
     }
     int min_points = 8;
@@ -290,7 +294,8 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
     folder.commit();
 
     out << c.name << ": " << c.controllers.size() << " controllers x " << trials << " trials in " << fixed(wall, 1)
-        << " s on " << threads << (threads == 1 ? " thread" : " threads") << " -> " << folder.finalPath() << "/compare.md\n";
+        << " s on " << threads << (threads == 1 ? " thread" : " threads") << " -> " << folder.finalPath()
+        << "/compare.md\n";
     for (const ControllerStats& s : stats)
       out << "  " << s.controller << ": " << s.successes << "/" << s.trials << " succeeded\n";
     for (const std::string& f : found) out << "  - " << f << "\n";

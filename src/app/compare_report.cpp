@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-
 #include <nlohmann/json.hpp>
 
 #include "episervo/io/csv.h"
@@ -42,7 +41,8 @@ void compareRatio(std::vector<std::string>& out, const std::string& c, const std
                   double factor, const std::string& what, const std::string& unit, double floor = 0.0) {
   const double a = std::max(value, floor), b = std::max(r, floor);
   if (!(a > 0.0) || !(b > 0.0)) return;
-  const std::string floored = floor > 0.0 ? " (values below " + num(floor) + unit + " count as " + num(floor) + ")" : "";
+  const std::string floored =
+      floor > 0.0 ? " (values below " + num(floor) + unit + " count as " + num(floor) + ")" : "";
   if (a >= factor * b)
     out.push_back(c + " has " + ratio(a, b) + "x the " + what + " of " + ref + " (" + num(value) + unit + " vs " +
                   num(r) + unit + ")" + (b > r ? floored : ""));
@@ -65,7 +65,8 @@ Quantiles quantiles(std::vector<double> v) {
   return q;
 }
 
-std::vector<ControllerStats> controllerStats(const std::vector<CompareRow>& rows, const std::vector<std::string>& order) {
+std::vector<ControllerStats> controllerStats(const std::vector<CompareRow>& rows,
+                                             const std::vector<std::string>& order) {
   std::vector<ControllerStats> out;
   for (const std::string& name : order) {
     ControllerStats s;
@@ -93,7 +94,8 @@ std::vector<ControllerStats> controllerStats(const std::vector<CompareRow>& rows
       rw.push_back(static_cast<double>(r.reversals_w));
       s.max_abs_v_mps = std::max(s.max_abs_v_mps, r.max_abs_v_mps);
       s.max_abs_w_radps = std::max(s.max_abs_w_radps, r.max_abs_w_radps);
-      if (r.min_visible >= 0) s.min_visible = s.min_visible < 0 ? r.min_visible : std::min(s.min_visible, r.min_visible);
+      if (r.min_visible >= 0)
+        s.min_visible = s.min_visible < 0 ? r.min_visible : std::min(s.min_visible, r.min_visible);
     }
     for (const char* o : sim::kOutcomes) s.outcomes.emplace_back(o, counts[o]);
     s.outcomes.emplace_back("error", counts["error"]);
@@ -115,9 +117,9 @@ std::vector<std::string> findings(const std::vector<ControllerStats>& stats, con
   std::vector<std::string> out;
   if (stats.empty()) return out;
   // Success.
-  const auto best = std::max_element(stats.begin(), stats.end(), [](const ControllerStats& a, const ControllerStats& b) {
-    return a.successes < b.successes;
-  });
+  const auto best =
+      std::max_element(stats.begin(), stats.end(),
+                       [](const ControllerStats& a, const ControllerStats& b) { return a.successes < b.successes; });
   const std::string crit = context.criterion.empty() ? "" : " (" + context.criterion + ")";
   std::vector<std::string> leaders;
   std::string worse;
@@ -128,9 +130,10 @@ std::vector<std::string> findings(const std::vector<ControllerStats>& stats, con
     }
     worse += "; " + s.controller + " on " + fraction(s.successes, s.trials);
     if (s.failed_abs_x_m.n) {
-      worse += s.failed_abs_x_m.min == s.failed_abs_x_m.max
-                   ? " (its misses end |x| = " + num(s.failed_abs_x_m.min) + " m off)"
-                   : " (its misses end |x| = " + num(s.failed_abs_x_m.min) + "–" + num(s.failed_abs_x_m.max) + " m off)";
+      worse +=
+          s.failed_abs_x_m.min == s.failed_abs_x_m.max
+              ? " (its misses end |x| = " + num(s.failed_abs_x_m.min) + " m off)"
+              : " (its misses end |x| = " + num(s.failed_abs_x_m.min) + "–" + num(s.failed_abs_x_m.max) + " m off)";
     }
     if (s.ran < s.trials) worse += " (" + std::to_string(s.trials - s.ran) + " could not run)";
   }
@@ -139,7 +142,8 @@ std::vector<std::string> findings(const std::vector<ControllerStats>& stats, con
     who += (i == 0 ? "" : (i + 1 == leaders.size() ? " and " : ", ")) + leaders[i];
   if (leaders.size() == stats.size()) who = stats.size() == 1 ? leaders.front() : "every controller";
   const bool plural = leaders.size() > 1 && leaders.size() < stats.size();
-  out.push_back(who + (plural ? " meet" : " meets") + " the criterion" + crit + " on " + fraction(best->successes, best->trials) + worse);
+  out.push_back(who + (plural ? " meet" : " meets") + " the criterion" + crit + " on " +
+                fraction(best->successes, best->trials) + worse);
   // Against the reference.
   const ControllerStats& ref = stats.front();
   for (std::size_t i = 1; i < stats.size(); ++i) {
@@ -156,8 +160,8 @@ std::vector<std::string> findings(const std::vector<ControllerStats>& stats, con
         compareRatio(out, s.controller, ref.controller, q.p50, r.p50, 2.0, what, "");
     }
     if (s.path_length_m.n && ref.path_length_m.n)
-      compareRatio(out, s.controller, ref.controller, s.path_length_m.p50, ref.path_length_m.p50, 1.25, "p50 path length",
-                   " m");
+      compareRatio(out, s.controller, ref.controller, s.path_length_m.p50, ref.path_length_m.p50, 1.25,
+                   "p50 path length", " m");
     if (s.time_to_reach_s.n && ref.time_to_reach_s.n)
       compareRatio(out, s.controller, ref.controller, s.time_to_reach_s.p50, ref.time_to_reach_s.p50, 1.5,
                    "p50 time to reach", " s");
@@ -173,20 +177,43 @@ std::vector<std::string> findings(const std::vector<ControllerStats>& stats, con
 }
 
 std::vector<std::string> compareCsvColumns() {
-  return {"controller",      "trial",           "seed",          "x0_m",           "z0_m",         "phi0_deg",
-          "success",         "outcome",         "final_x_m",     "final_z_m",      "final_phi_deg", "path_length_m",
-          "time_to_reach_s", "max_abs_v_mps",   "max_abs_w_radps", "reversals_v",  "reversals_w",  "min_visible",
-          "steps",           "wall_time_s",     "error"};
+  return {"controller",
+          "trial",
+          "seed",
+          "x0_m",
+          "z0_m",
+          "phi0_deg",
+          "success",
+          "outcome",
+          "final_x_m",
+          "final_z_m",
+          "final_phi_deg",
+          "path_length_m",
+          "time_to_reach_s",
+          "max_abs_v_mps",
+          "max_abs_w_radps",
+          "reversals_v",
+          "reversals_w",
+          "min_visible",
+          "steps",
+          "wall_time_s",
+          "error"};
 }
 
 std::string compareCsv(const std::vector<CompareRow>& rows) {
   std::string text = io::csvLine(compareCsvColumns());
   for (const CompareRow& r : rows) {
-    std::vector<std::string> c = {r.controller, std::to_string(r.trial), std::to_string(r.seed),
-                                  io::formatNumber(r.x0_m), io::formatNumber(r.z0_m), io::formatNumber(r.phi0_deg),
-                                  r.success ? "true" : "false", r.ran ? r.outcome : ""};
+    std::vector<std::string> c = {r.controller,
+                                  std::to_string(r.trial),
+                                  std::to_string(r.seed),
+                                  io::formatNumber(r.x0_m),
+                                  io::formatNumber(r.z0_m),
+                                  io::formatNumber(r.phi0_deg),
+                                  r.success ? "true" : "false",
+                                  r.ran ? r.outcome : ""};
     if (r.ran) {
-      for (const double v : {r.final_x_m, r.final_z_m, r.final_phi_deg, r.path_length_m}) c.push_back(io::formatNumber(v));
+      for (const double v : {r.final_x_m, r.final_z_m, r.final_phi_deg, r.path_length_m})
+        c.push_back(io::formatNumber(v));
       c.push_back(r.settle_time_s >= 0 ? io::formatNumber(r.settle_time_s) : "");
       c.push_back(io::formatNumber(r.max_abs_v_mps));
       c.push_back(io::formatNumber(r.max_abs_w_radps));
@@ -216,8 +243,8 @@ std::string statsTable(const std::vector<ControllerStats>& stats) {
     std::string outcomes;
     for (const auto& [o, n] : s.outcomes)
       if (n) outcomes += (outcomes.empty() ? "" : ", ") + std::to_string(n) + " " + o;
-    t += "| " + s.controller + " | " + fraction(s.successes, s.trials) + " | " + outcomes + " | " + quantText(s.abs_x_m) +
-         " | " + quantText(s.abs_z_m) + " | " + quantText(s.abs_phi_deg) + " | " +
+    t += "| " + s.controller + " | " + fraction(s.successes, s.trials) + " | " + outcomes + " | " +
+         quantText(s.abs_x_m) + " | " + quantText(s.abs_z_m) + " | " + quantText(s.abs_phi_deg) + " | " +
          (s.path_length_m.n ? num(s.path_length_m.p50) : "–") + " | " +
          (s.time_to_reach_s.n ? num(s.time_to_reach_s.p50) + " (" + fraction(s.time_to_reach_s.n, s.trials) + ")"
                               : "– (0/" + std::to_string(s.trials) + ")") +

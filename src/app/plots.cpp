@@ -653,14 +653,10 @@ void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vec
   if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
   TempDir tmp;
   const std::size_t n = series.size();
-  std::vector<std::string> s = {"n_series=" + std::to_string(n),
-                                "array DATA[" + std::to_string(n) + "]",
-                                "array LABEL[" + std::to_string(n) + "]",
-                                "out_prefix=" + gpString(prefix.string()),
-                                "formats=" + gpString(formats),
-                                "xlabel=" + gpString(text.xlabel),
-                                "title=" + gpString(text.title),
-                                "xmin=" + gpNumber(text.xmin),
+  std::vector<std::string> s = {"n_series=" + std::to_string(n),          "array DATA[" + std::to_string(n) + "]",
+                                "array LABEL[" + std::to_string(n) + "]", "out_prefix=" + gpString(prefix.string()),
+                                "formats=" + gpString(formats),           "xlabel=" + gpString(text.xlabel),
+                                "title=" + gpString(text.title),          "xmin=" + gpNumber(text.xmin),
                                 "bound=" + gpNumber(text.bound)};
   for (std::size_t i = 0; i < n; ++i) {
     std::vector<double> v = series[i];
@@ -668,8 +664,8 @@ void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vec
     const std::string data = (fs::path(tmp.path()) / ("cdf-" + std::to_string(i + 1) + ".csv")).string();
     std::ofstream f(data);
     for (std::size_t k = 0; k < v.size(); ++k)
-      f << gpNumber(v[k]) << "," << gpNumber(static_cast<double>(k + 1) / static_cast<double>(std::max<std::size_t>(totals[i], 1)))
-        << "\n";
+      f << gpNumber(v[k]) << ","
+        << gpNumber(static_cast<double>(k + 1) / static_cast<double>(std::max<std::size_t>(totals[i], 1))) << "\n";
     if (v.empty()) f << "nan,nan\n";  // gnuplot refuses an empty file
     if (!f) throw std::runtime_error("plots: cannot write '" + data + "'");
     s.push_back("DATA[" + std::to_string(i + 1) + "]=" + gpString(data));

@@ -19,14 +19,8 @@ namespace {
 
 constexpr const char* kTypeKey = "controller.type";
 
-struct CompareDocument {
-  YamlValue doc;
-  Location root;
+struct CompareDocument : YamlDocument {
   fs::path dir;
-  Location at(const std::string& name) const {
-    const YamlEntry* e = doc.find(name);
-    return root.child(name, e ? e->key_line : 0);
-  }
 };
 
 std::string readFile(const CompareDocument& d, const std::string& key, const std::string& what) {
@@ -70,8 +64,10 @@ CompareController readController(const YamlValue& v, const Location& at, const f
   const Location name_at = at.child("name", v.find("name")->key_line);
   c.name = readString(v.find("name")->value, name_at);
   if (!labelOk(c.name))
-    fail(name_at, "expected a label of letters, digits, `_`, `.`, `+`, `-` (starting with a letter or digit, "
-                  "at most 64), got `" + c.name + "`");
+    fail(name_at,
+         "expected a label of letters, digits, `_`, `.`, `+`, `-` (starting with a letter or digit, "
+         "at most 64), got `" +
+             c.name + "`");
   c.type = c.name;
   if (const YamlEntry* t = v.find("type")) c.type = readString(t->value, at.child("type", t->key_line));
   if (const YamlEntry* s = v.find("set")) {
@@ -130,8 +126,8 @@ void probe(const CompareDefinition& c, std::size_t i, const std::string& pose) {
   try {
     const sim::Scenario scenario = loadScenario(c.sweep.base, overrides);
     if (sim::controllerNeedsPoints(scenario) && scenario.scene.empty())
-      fail(Location{c.file, at, ctrl.line}, "controller.type: " + ctrl.type +
-                                                " servos on the scene's landmarks and needs a scene file (set `scene`)");
+      fail(Location{c.file, at, ctrl.line},
+           "controller.type: " + ctrl.type + " servos on the scene's landmarks and needs a scene file (set `scene`)");
   } catch (const InputError& e) {
     if (e.file() == c.file) throw;
     if (isOverrideOrigin(e.file())) {
@@ -160,15 +156,18 @@ SweepDefinition controllerSweep(const CompareDefinition& c, std::size_t i) {
 }
 
 CompareDefinition loadCompare(const std::string& path, const std::vector<std::string>& overrides) {
-  CompareDocument d{parseYamlFile(path), Location{}, fs::path(path).parent_path()};
+  CompareDocument d{{parseYamlFile(path), Location{}}, fs::path(path).parent_path()};
   d.root = Location{path, "", d.doc.line};
   if (d.doc.kind != YamlValue::Kind::Map)
-    fail(d.root, "expected a map of comparison keys (name, base or sweep, starts, seed, trials, set, success, "
-                 "controllers), got " + describe(d.doc));
+    fail(d.root,
+         "expected a map of comparison keys (name, base or sweep, starts, seed, trials, set, success, "
+         "controllers), got " +
+             describe(d.doc));
   checkKeys(d.doc, d.root, {"name", "base", "starts", "seed", "sweep", "trials", "set", "success", "controllers"});
   requireKey(d.doc, d.root, "controllers");
   const bool base = d.doc.find("base") != nullptr, sweep = d.doc.find("sweep") != nullptr;
-  if (base == sweep) fail(d.root, base ? "give `base` or `sweep`, not both" : "expected `base` (with `starts`) or `sweep`");
+  if (base == sweep)
+    fail(d.root, base ? "give `base` or `sweep`, not both" : "expected `base` (with `starts`) or `sweep`");
 
   CompareDefinition c;
   c.file = path;
@@ -193,8 +192,8 @@ CompareDefinition loadCompare(const std::string& path, const std::vector<std::st
     if (const YamlEntry* e = d.doc.find("trials")) {
       const std::int64_t n = readInteger(e->value, d.at("trials"));
       if (n < 1 || static_cast<std::uint64_t>(n) > c.sweep.trials)
-        fail(d.at("trials"), "expected an integer in [1, " + std::to_string(c.sweep.trials) + "] (the sweep's trials), got " +
-                                 e->value.scalar);
+        fail(d.at("trials"), "expected an integer in [1, " + std::to_string(c.sweep.trials) +
+                                 "] (the sweep's trials), got " + e->value.scalar);
       c.sweep.trials = static_cast<std::uint64_t>(n);
     }
   }

@@ -200,14 +200,8 @@ VaryEntry readVaryEntry(const YamlEntry& entry, const Location& key_at, const fs
 }
 
 /// The sweep file's root map, with a Location for each of its keys.
-struct SweepDocument {
-  YamlValue doc;
-  Location root;
+struct SweepDocument : YamlDocument {
   fs::path dir;
-  Location at(const std::string& name) const {
-    const YamlEntry* e = doc.find(name);
-    return root.child(name, e ? e->key_line : 0);
-  }
 };
 
 std::string readBase(const SweepDocument& d) {
@@ -244,7 +238,9 @@ std::vector<std::vector<int>> readVary(const SweepDocument& d, const std::vector
   return lines;
 }
 
-SweepCriteria readSuccess(const SweepDocument& d) { return readCriteria(d.doc.find("success")->value, d.at("success")); }
+SweepCriteria readSuccess(const SweepDocument& d) {
+  return readCriteria(d.doc.find("success")->value, d.at("success"));
+}
 
 /// The base scenario with the `set` overrides (a failure is the `set` entry's); returns its hash.
 std::string probeBase(const SweepDefinition& sweep) {
@@ -316,7 +312,7 @@ SweepCriteria readCriteria(const YamlValue& map, const Location& s_at) {
 }
 
 SweepDefinition loadSweep(const std::string& path) {
-  SweepDocument d{parseYamlFile(path), Location{}, fs::path(path).parent_path()};
+  SweepDocument d{{parseYamlFile(path), Location{}}, fs::path(path).parent_path()};
   d.root = Location{path, "", d.doc.line};
   if (d.doc.kind != YamlValue::Kind::Map) {
     fail(d.root, "expected a map of sweep keys (base, trials, seed, vary, set, success), got " + describe(d.doc));

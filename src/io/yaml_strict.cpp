@@ -283,6 +283,11 @@ Location Location::child(const std::string& name, int child_line) const {
   return Location{file, joinPath(key, name), child_line};
 }
 
+Location YamlDocument::at(const std::string& name) const {
+  const YamlEntry* e = doc.find(name);
+  return root.child(name, e ? e->key_line : 0);
+}
+
 Location Location::item(std::size_t index, int item_line) const {
   return Location{file, key + "[" + std::to_string(index) + "]", item_line};
 }

@@ -9,11 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "read_file.h"
 #include "run_episervo.h"
@@ -26,7 +25,7 @@ using episervo::test::readFile;
 using episervo::test::runEpiservo;
 
 class CompareCommand : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("episervo-compare-" + std::to_string(::getpid()) + "-" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -151,8 +150,8 @@ TEST_F(CompareCommand, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   EXPECT_NE(r.output.find(file + ":9: controllers[1].set.controller.pbvs_k_rh: "), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
   // A --set for every controller is checked too.
-  const auto s = runEpiservo("compare " + write("tiny.yaml", kTiny) + " --no-progress --set sim.dt_s=-1 --out " +
-                             out.string());
+  const auto s =
+      runEpiservo("compare " + write("tiny.yaml", kTiny) + " --no-progress --set sim.dt_s=-1 --out " + out.string());
   EXPECT_EQ(s.status, 2) << s.output;
   EXPECT_NE(s.output.find("--set sim.dt_s=-1"), std::string::npos) << s.output;
   EXPECT_FALSE(fs::exists(out));

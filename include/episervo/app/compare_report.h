@@ -43,18 +43,19 @@ struct ControllerStats {
   std::string controller;
   std::size_t trials = 0, ran = 0, successes = 0;
   std::vector<std::pair<std::string, std::size_t>> outcomes;  ///< sim::kOutcomes order, then `error` (did not run)
-  Quantiles abs_x_m, abs_z_m, abs_phi_deg;  ///< over the rows that ran
-  Quantiles failed_abs_x_m;                 ///< over the rows that ran without success
-  Quantiles path_length_m;                  ///< over the rows that ran
-  Quantiles time_to_reach_s;                ///< over the rows that reached (settle_time_s >= 0)
-  Quantiles reversals_v, reversals_w;       ///< over the rows that ran
-  double max_abs_v_mps = 0, max_abs_w_radps = 0;  ///< over every row that ran
-  int min_visible = -1;                           ///< fewest landmarks in view over the rows (-1: no scene)
-  double us_per_step = 0;                         ///< total wall time / total steps [us]
+  Quantiles abs_x_m, abs_z_m, abs_phi_deg;                    ///< over the rows that ran
+  Quantiles failed_abs_x_m;                                   ///< over the rows that ran without success
+  Quantiles path_length_m;                                    ///< over the rows that ran
+  Quantiles time_to_reach_s;                                  ///< over the rows that reached (settle_time_s >= 0)
+  Quantiles reversals_v, reversals_w;                         ///< over the rows that ran
+  double max_abs_v_mps = 0, max_abs_w_radps = 0;              ///< over every row that ran
+  int min_visible = -1;                                       ///< fewest landmarks in view over the rows (-1: no scene)
+  double us_per_step = 0;                                     ///< total wall time / total steps [us]
 };
 
 /// The statistics of each controller in \p order (the comparison file's), from \p rows.
-std::vector<ControllerStats> controllerStats(const std::vector<CompareRow>& rows, const std::vector<std::string>& order);
+std::vector<ControllerStats> controllerStats(const std::vector<CompareRow>& rows,
+                                             const std::vector<std::string>& order);
 
 /// What the findings are judged against.
 struct FindingContext {

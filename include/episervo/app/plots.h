@@ -88,7 +88,7 @@ void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std:
 struct CdfPlotText {
   std::string xlabel = "value";
   std::string title;
-  double xmin = 1e-4;          ///< the log axis starts here; smaller values are drawn at it
+  double xmin = 1e-4;  ///< the log axis starts here; smaller values are drawn at it
   double bound = std::numeric_limits<double>::quiet_NaN();  ///< a dashed vertical line there (NaN: none)
 };
 

@@ -40,9 +40,9 @@ namespace io {
 
 /// One `controllers` entry.
 struct CompareController {
-  std::string name;                 ///< label, unique, a folder name (app::folderNameFrom() leaves it as is)
-  std::string type;                 ///< controller.type
-  std::vector<SweepSetting> set;    ///< this controller's overrides
+  std::string name;               ///< label, unique, a folder name (app::folderNameFrom() leaves it as is)
+  std::string type;               ///< controller.type
+  std::vector<SweepSetting> set;  ///< this controller's overrides
   int line = 0;
 };
 
@@ -53,7 +53,7 @@ struct CompareDefinition {
   /// The trials: the sweep file's (with `trials`, `set` and `success` of the comparison file), or,
   /// with `base`, a sweep of starts.size() trials of the base (no `vary`; the start is added per trial).
   SweepDefinition sweep;
-  std::string sweep_file;                    ///< the sweep file, absolute ("" with `base`)
+  std::string sweep_file;                     ///< the sweep file, absolute ("" with `base`)
   std::vector<std::array<double, 3>> starts;  ///< with `base`: [x_m, z_m, phi_deg] per trial
   std::vector<SweepSetting> set;              ///< the comparison file's `set` (after the sweep's)
   std::vector<CompareController> controllers;

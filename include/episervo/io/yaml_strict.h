@@ -98,6 +98,14 @@ struct Location {
   Location item(std::size_t index, int item_line) const;
 };
 
+/// A file's root map, with the Location of each of its keys (the sweep and comparison loaders).
+struct YamlDocument {
+  YamlValue doc;
+  Location root;
+  /// The location of the root's entry \p name: its key's line (0 when the entry is absent).
+  Location at(const std::string& name) const;
+};
+
 /// Throws InputError(where.file, where.line, where.key, message).
 [[noreturn]] void fail(const Location& where, const std::string& message);
 

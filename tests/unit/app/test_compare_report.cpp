@@ -115,7 +115,9 @@ TEST(CompareReport, FindingsDecidedFromTheNumbers) {
   const auto stats = episervo::app::controllerStats(rows, {"smc", "ibvs", "two_step"});
   const auto f = episervo::app::findings(stats, FindingContext{"|x| <= 0.02 m", 8});
   ASSERT_FALSE(f.empty());
-  EXPECT_EQ(f[0], "smc and two_step meet the criterion (|x| <= 0.02 m) on 3/3; ibvs on 0/3 (its misses end |x| = 0.95–2.2 m off)");
+  EXPECT_EQ(
+      f[0],
+      "smc and two_step meet the criterion (|x| <= 0.02 m) on 3/3; ibvs on 0/3 (its misses end |x| = 0.95–2.2 m off)");
   EXPECT_TRUE(hasFinding(f, "two_step has 40x the p50 ω reversals of smc (40 vs 1)"));
   EXPECT_TRUE(hasFinding(f, "ibvs has 1400x the p50 final |x| of smc"));
   EXPECT_TRUE(hasFinding(f, "two_step loses the scene: as few as 3 landmarks in view"));

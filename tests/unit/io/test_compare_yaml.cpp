@@ -21,7 +21,7 @@ const std::string kSource = EPISERVO_SOURCE_DIR;
 
 /// Writes \p text into a temporary comparison file (removed with the fixture).
 class CompareFile : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("episervo-compare-yaml-" + std::to_string(::getpid()) + "-" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -76,7 +76,8 @@ TEST_F(CompareFile, GoodFileGivesTrialsAndControllers) {
 }
 
 TEST_F(CompareFile, SweepGivesItsTrialsAndSeed) {
-  const CompareDefinition c = loadCompare(write("sweep: " + kSource + "/config/sweeps/room_handover_s1.yaml\n"
+  const CompareDefinition c = loadCompare(write("sweep: " + kSource +
+                                                "/config/sweeps/room_handover_s1.yaml\n"
                                                 "trials: 5\ncontrollers: [{name: smc, type: epipolar_smc}]\n"));
   EXPECT_EQ(c.sweep.trials, 5u);
   EXPECT_EQ(c.sweep.seed, 7u);
