@@ -1,7 +1,7 @@
 # The Fig. 2 starts, every controller, epipoles estimated on the room (scenes/default.yaml) at
 # sigma = 1 px with a 30 Hz camera: the measurement pipeline of config/sweeps/room_handover_s1.yaml
 # (the planar-motion estimator, the near-goal hand-over to the resected camera, the third view of
-# the depth correction), the same seed for every controller, so each sees the same noise. The depth
+# the depth correction), the same sim.seed (noise generator) for every controller. The depth
 # correction is the SMC's step 2; the other laws do not read it (their measurement is the same).
 # Success: issue 18's bound, |x| <= 2 cm and |phi| <= 1 deg at the end (140 s).
 #   episervo compare config/compare/fig2_estimated.yaml -j 2    # -> out/fig2_estimated/

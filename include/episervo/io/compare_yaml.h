@@ -26,8 +26,8 @@
 ///
 /// Controller c's trial k is the trial k of a sweep whose `set` is the sweep's (or the base's)
 /// `set`, then `controller.type=TYPE`, then c's `set`: the draws, the start and `sim.seed` do not
-/// depend on the controller (app/sweep_trial.h), so every controller sees the same starts and the
-/// same noise.
+/// depend on the controller (app/sweep_trial.h), so every controller has the same starts and the
+/// same noise generator (the draws it takes then follow the controller's path).
 
 #include <array>
 #include <string>

@@ -130,6 +130,22 @@ TEST_F(CompareFile, RefusalsNameTheLineAndKey) {
   }
 }
 
+TEST(ShippedComparisons, LoadWithTheIssuesBoundAndEveryController) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kSource + "/config/compare")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    ++files;
+    const CompareDefinition c = loadCompare(entry.path().string());
+    EXPECT_DOUBLE_EQ(c.sweep.success.max_abs_x_m, 0.02);
+    EXPECT_DOUBLE_EQ(c.sweep.success.max_abs_phi_deg, 1.0);
+    ASSERT_EQ(c.controllers.size(), 4u);
+    EXPECT_EQ(c.controllers[0].type, "epipolar_smc");  // the reference of the findings
+    for (const auto& ctrl : c.controllers) EXPECT_TRUE(ctrl.set.empty()) << ctrl.name;  // each with its defaults
+  }
+  EXPECT_EQ(files, 3);
+}
+
 TEST_F(CompareFile, CommandLineSetIsNamedInItsError) {
   const std::string path = write(kGood);
   try {
