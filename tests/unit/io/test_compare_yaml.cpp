@@ -140,7 +140,7 @@ TEST(ShippedComparisons, LoadWithTheIssuesBoundAndEveryController) {
     EXPECT_DOUBLE_EQ(c.sweep.success.max_abs_x_m, 0.02);
     EXPECT_DOUBLE_EQ(c.sweep.success.max_abs_phi_deg, 1.0);
     ASSERT_EQ(c.controllers.size(), 4u);
-    EXPECT_EQ(c.controllers[0].type, "epipolar_smc");  // the reference of the findings
+    EXPECT_EQ(c.controllers[0].type, "epipolar_smc");                                   // the reference of the findings
     for (const auto& ctrl : c.controllers) EXPECT_TRUE(ctrl.set.empty()) << ctrl.name;  // each with its defaults
   }
   EXPECT_EQ(files, 3);
