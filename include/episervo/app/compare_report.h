@@ -69,7 +69,8 @@ struct FindingContext {
 ///    "every controller meets the criterion (...) on a/N";
 ///  - accuracy: a controller whose p50 final |x| (over the rows that ran) is >= 3x the reference's,
 ///    or <= 1/3 of it (values under 0.1 mm count as 0.1 mm);
-///  - ω and v reversals: p50 >= 2x the reference's (and >= 5 more), or the reference's >= 2x its;
+///  - ω and v reversals: p50 >= 2x the reference's (and >= 5 more), or the reference's >= 2x its
+///    ("C has N p50 ω reversals, R none" when one of them is 0);
 ///  - path length: p50 >= 1.25x or <= 0.8x the reference's;
 ///  - time to reach: p50 >= 1.5x or <= 1/1.5 of the reference's (both reached on at least one row);
 ///  - view: a controller whose fewest landmarks in view fell below FindingContext::min_points;
