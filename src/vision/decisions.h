@@ -22,10 +22,11 @@ class DecisionGeometry {
 public:
   virtual ~DecisionGeometry() = default;
   /// The least-squares homography x_t ~ H x_c of the pairs, H(2,2) = 1, as cv::findHomography(method 0)
-  /// fits it: the DLT, then Levenberg-Marquardt on the transfer error. This call may stop after the
-  /// DLT (fast) or not (opencv); refineHomography() then completes it. False: none could be fitted.
+  /// fits it: the DLT, then the minimum of the transfer error (OpenCV: 10 Levenberg-Marquardt iterations;
+  /// fast: Gauss-Newton until it settles). This call may stop after the DLT (fast) or not (opencv);
+  /// refineHomography() then completes it. False: none could be fitted.
   virtual bool homography(const two_view::PointPairs& pairs, Eigen::Matrix3d& H) = 0;
-  /// The Levenberg-Marquardt stage on the pairs of the last homography() call, if it did not run it.
+  /// The transfer error's minimisation on the pairs of the last homography() call, if it did not run it.
   virtual void refineHomography(Eigen::Matrix3d& H) { (void)H; }
   /// The relative pose of E = K^T F K with the most pairs in front of both cameras, closer than
   /// max_depth baselines (cv::recoverPose): pose.R, pose.t (X_t = R X_c + t, |t| = 1) and the

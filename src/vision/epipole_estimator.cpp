@@ -250,10 +250,10 @@ private:
   /// 7. Degeneracy: does a homography explain the inliers as well as F? The test is about the data,
   ///    not the model: it compares the best homography with the best unconstrained F (linear, on the
   ///    same inliers), whatever the method. The homography is cv::findHomography's (method 0): the DLT,
-  ///    then Levenberg-Marquardt on the transfer error. The refinement moved the homography's RMS
-  ///    Sampson distance by at most 20 % over the frames of the shipped estimated scenarios
-  ///    (tests/unit/vision/test_decisions_agreement.cpp), so it is skipped when the DLT alone is at
-  ///    least twice the thresholds away: the decision cannot change, and it is half the cost.
+  ///    then the minimum of the transfer error. The refinement moved the homography's RMS Sampson
+  ///    distance by at most 33 % over the frames of the shipped estimated scenarios (outliers_demo;
+  ///    tests/unit/vision/test_decisions_agreement.cpp), so it is skipped when the DLT alone is at
+  ///    least twice the thresholds away: the decision cannot change.
   void testDegeneracy(EstimatorStats& stats, EpipoleEstimate& out) const {
     double f_lin_rms = stats.sampson_rms_px;
     if (!(options_.refine && model_->refinedIsLinear())) {

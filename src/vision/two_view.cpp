@@ -101,7 +101,8 @@ bool homographySampsonRms(const Eigen::Matrix3d& H, const PointPairs& pairs, dou
 }
 
 // ---------------------------------------------------------------------------------------------
-// The least-squares homography (cv::findHomography with method 0, OpenCV 4.6 fundam.cpp).
+// The least-squares homography (cv::findHomography with method 0, OpenCV 4.6 fundam.cpp): the same DLT
+// and the same cost, minimised to convergence.
 
 namespace {
 
@@ -154,9 +155,8 @@ bool smallestBySchurComplement(const Eigen::Matrix3d& S1, const Eigen::Matrix3d&
 }
 
 /// DLT on single-precision points normalised per axis (HomographyEstimatorCallback::runKernel). The
-/// smallest eigenvector of the normal matrix by the 9x9 eigen solver when \p exact (the start of the
-/// refinement, which follows OpenCV's path closely only from OpenCV's DLT), else by its Schur complement.
-bool homographyDlt(const SinglePairs& pairs, bool exact, Eigen::Matrix3d& H) {
+/// smallest eigenvector of the normal matrix by its Schur complement, the 9x9 eigen solver if that does not settle.
+bool homographyDlt(const SinglePairs& pairs, Eigen::Matrix3d& H) {
   const std::size_t n = pairs.size;
   const double count = static_cast<double>(n);
   double cMx = 0.0, cMy = 0.0, cmx = 0.0, cmy = 0.0;  // M: current, m: target (OpenCV's names)
@@ -207,7 +207,7 @@ bool homographyDlt(const SinglePairs& pairs, bool exact, Eigen::Matrix3d& H) {
     return m;
   };
   Eigen::Matrix<double, 9, 1> h;
-  if (!(!exact && smallestBySchurComplement(symmetric(S1), symmetric(Sx), symmetric(Sy), symmetric(Sxy), h))) {
+  if (!(smallestBySchurComplement(symmetric(S1), symmetric(Sx), symmetric(Sy), symmetric(Sxy), h))) {
     Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
     normal.block<3, 3>(0, 0) = normal.block<3, 3>(3, 3) = symmetric(S1);
     normal.block<3, 3>(0, 6) = normal.block<3, 3>(6, 0) = -symmetric(Sx);
@@ -304,54 +304,46 @@ Vector8d solveScaled(const Matrix8d& M, const Vector8d& v) {
   return scale.asDiagonal() * Ms.ldlt().solve(scale.asDiagonal() * v);
 }
 
-/// cv::LMSolver (OpenCV 4.6 levmarq.cpp, after M. Balda's LMSolve) on the homography's transfer
-/// error: the same damping A + lambda diag(A_0), the same gain-ratio schedule, the same stopping
-/// rule (10 iterations, or a step or a residual component below FLT_EPSILON).
-void refineHomography(const SinglePairs& pairs, Eigen::Matrix3d& H) {
-  constexpr int kMaxIterations = 10;
-  constexpr double kRlo = 0.25, kRhi = 0.75;
+/// The minimum of the transfer error from \p H (the DLT), the least-squares homography cv::findHomography
+/// (method 0) approaches with its Levenberg-Marquardt iterations: Gauss-Newton steps on the 8x8 normal
+/// equations, damped (Marquardt) only when a step does not lower the error, until a step lowers it by at
+/// most kSettled of itself (or raises it by no more: rounding) or after kMaxEvaluations evaluations. It
+/// converges linearly (the residuals are not zero), by a factor 15-1000 per step on the shipped
+/// scenarios' frames: 3-6 steps. At kSettled = 1e-10 the homography's RMS Sampson distance is within
+/// 2e-8 of OpenCV's (whose 10 iterations stop short of the minimum by that much), its heading (a
+/// rotation-only frame) within 3e-9 rad (tests/unit/vision/test_decisions_agreement.cpp).
+void minimiseTransferError(const SinglePairs& pairs, Eigen::Matrix3d& H) {
+  constexpr int kMaxEvaluations = 20;
+  constexpr double kSettled = 1e-10;
   Vector8d x;
   x << H(0, 0), H(0, 1), H(0, 2), H(1, 0), H(1, 1), H(1, 2), H(2, 0), H(2, 1);
-  Matrix8d A;
-  Vector8d v;
+  Matrix8d A, A_next;
+  Vector8d v, v_next;
   double r_inf = 0.0;
   double S = transferError(pairs, x, &A, &v, r_inf);
-  const Vector8d D = A.diagonal();
-  double lambda = 1.0, lc = 0.75;
-  for (int iter = 1;; ++iter) {
-    Matrix8d Ap = A;
-    Ap.diagonal() += lambda * D;
-    const Vector8d d = solveScaled(Ap, v);
-    const Vector8d xd = x - d;
-    double rd_inf = 0.0;
-    const double Sd = transferError(pairs, xd, nullptr, nullptr, rd_inf);
-    const double dS = d.dot(2.0 * v - A * d);
-    const double R = (S - Sd) / (std::fabs(dS) > DBL_EPSILON ? dS : 1.0);
-    if (R > kRhi) {
-      lambda *= 0.5;
-      if (lambda < lc) lambda = 0.0;
-    } else if (R < kRlo) {
-      const double t = d.dot(v);
-      double nu = (Sd - S) / (std::fabs(t) > DBL_EPSILON ? t : 1.0) + 2.0;
-      nu = std::min(std::max(nu, 2.0), 10.0);
-      if (lambda == 0.0) {
-        // OpenCV: the largest diagonal entry of A^-1 sets the damping's scale.
-        const Vector8d scale = A.diagonal().cwiseSqrt().cwiseInverse();
-        const Matrix8d As = scale.asDiagonal() * A * scale.asDiagonal();
-        const Vector8d inverse_diagonal =
-            (scale.asDiagonal() * As.ldlt().solve(Matrix8d::Identity()) * scale.asDiagonal()).diagonal();
-        const double maxval = std::max(DBL_EPSILON, inverse_diagonal.cwiseAbs().maxCoeff());
-        lambda = lc = 1.0 / maxval;
-        nu *= 0.5;
-      }
-      lambda *= nu;
+  double lambda = 0.0;
+  for (int k = 0; k < kMaxEvaluations && r_inf >= FLT_EPSILON; ++k) {
+    Matrix8d M = A;
+    M.diagonal() *= 1.0 + lambda;  // in solveScaled's variables: the unit diagonal + lambda
+    const Vector8d d = solveScaled(M, v);
+    if (!d.allFinite()) break;
+    const Vector8d x_next = x - d;
+    double r_next = 0.0;
+    const double S_next = transferError(pairs, x_next, &A_next, &v_next, r_next);
+    const double decrease = S - S_next;
+    if (decrease < -kSettled * S || !std::isfinite(S_next)) {  // worse: damp the step and try again
+      lambda = lambda > 0.0 ? 10.0 * lambda : 1e-3;
+      continue;
     }
-    if (Sd < S) {
-      x = xd;
-      S = transferError(pairs, x, &A, &v, r_inf);
+    if (decrease > 0.0) {
+      x = x_next;
+      A = A_next;
+      v = v_next;
+      S = S_next;
+      r_inf = r_next;
     }
-    const bool proceed = iter < kMaxIterations && d.cwiseAbs().maxCoeff() >= FLT_EPSILON && r_inf >= FLT_EPSILON;
-    if (!proceed) break;
+    if (decrease <= kSettled * S) break;
+    lambda = lambda > 1e-6 ? 0.1 * lambda : 0.0;
   }
   H << x(0), x(1), x(2), x(3), x(4), x(5), x(6), x(7), 1.0;
 }
@@ -368,13 +360,13 @@ bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::M
     buffers.current.push_back(pairs.current[i].cast<float>());
     buffers.target.push_back(pairs.target[i].cast<float>());
   }
-  return homographyDlt({buffers.current.data(), buffers.target.data(), pairs.size}, false, H);
+  return homographyDlt({buffers.current.data(), buffers.target.data(), pairs.size}, H);
 }
 
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H) {
   const SinglePairs single{buffers.current.data(), buffers.target.data(), buffers.current.size()};
-  if (single.size < kMinPointsH || !homographyDlt(single, true, H)) return false;
-  if (single.size > kMinPointsH) refineHomography(single, H);
+  if (single.size < kMinPointsH) return false;
+  if (single.size > kMinPointsH) minimiseTransferError(single, H);
   return H.allFinite();
 }
 

@@ -3,7 +3,7 @@
 /// \brief Two-view geometry on point pairs, in fixed-size double-precision linear algebra (Eigen only).
 ///
 /// Internal to the vision library: the epipole estimator's pipeline and its strategies use it.
-/// Every function costs O(points) small fixed-size work (9x9 normal equations, 8x8 Levenberg-Marquardt
+/// Every function costs O(points) small fixed-size work (9x9 normal equations, 8x8 Gauss-Newton
 /// steps, one 3x3 SVD) and allocates nothing. Points are absolute pixels (camera.h); a pair is the
 /// current image point and the target image point of one landmark; F satisfies x_t^T F x_c = 0 and a
 /// homography x_t ~ H x_c (epipole_estimator.h).
@@ -50,19 +50,18 @@ struct HomographyBuffers {
   std::vector<Eigen::Vector2f> current, target;
 };
 
-/// The least-squares homography x_t ~ H x_c of cv::findHomography(current, target, 0), computed the
-/// same way in fixed-size algebra: the points rounded to single precision (as OpenCV does), the
-/// DLT on points normalised per axis (centroid, mean absolute deviation) from the 9x9 normal
-/// equations, then at most 10 Levenberg-Marquardt iterations on the transfer error in the target
-/// image with OpenCV's damping schedule (h_33 = 1 fixed; 8x8 normal equations accumulated point by
-/// point). H(2,2) = 1. False below 4 pairs or when the points do not spread.
+/// The least-squares homography x_t ~ H x_c of cv::findHomography(current, target, 0), computed in
+/// fixed-size algebra: the points rounded to single precision (as OpenCV does), the DLT on points
+/// normalised per axis (centroid, mean absolute deviation), then the minimum of the same cost as
+/// OpenCV's Levenberg-Marquardt refinement, the transfer error in the target image (h_33 = 1 fixed),
+/// by Gauss-Newton steps on its 8x8 normal equations (accumulated point by point) until it settles
+/// (3-6 steps). H(2,2) = 1. False below 4 pairs or when the points do not spread.
 bool leastSquaresHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
 
 /// The two stages of leastSquaresHomography(). dltHomography(): the DLT alone, its normal matrix's
-/// smallest eigenvector found from its 3x3 Schur complement (cheap; the 9x9 eigen solver if that does
-/// not settle); it fills \p buffers. refineHomography(): from the points of \p buffers, the DLT with
-/// the 9x9 eigen solver (the start OpenCV's refinement follows closely) and the Levenberg-Marquardt
-/// refinement; H is overwritten.
+/// smallest eigenvector found from its 3x3 Schur complement (the 9x9 eigen solver if that does not
+/// settle); it fills \p buffers. refineHomography(): the Gauss-Newton minimisation from H on the points
+/// of \p buffers (H is overwritten).
 bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H);
 

@@ -61,7 +61,7 @@ std::vector<std::string> estimatorNames();
 
 /// How the per-frame decisions (degeneracy, branch) are computed; both decide the same (tested).
 enum class Decisions {
-  Fast,    ///< fixed-size Eigen algebra, O(points), no allocation: the homography by DLT + LM, the
+  Fast,    ///< fixed-size Eigen algebra, O(points), no allocation: the homography by DLT + Gauss-Newton, the
            ///< cheirality from one SVD of E and closed-form two-view depths
   OpenCv,  ///< cv::findHomography (least squares + LM) and cv::recoverPose (triangulates every point): the reference
 };

@@ -1,4 +1,4 @@
-// The fast decisions (fixed-size Eigen: DLT + LM homography, cheirality from one SVD of E) decide
+// The fast decisions (fixed-size Eigen: DLT + Gauss-Newton homography, cheirality from one SVD of E) decide
 // as the OpenCV reference (cv::findHomography, cv::recoverPose) on recorded frames of shipped
 // scenarios: every camera frame of the runs below, regenerated here (the runs are deterministic),
 // then estimated twice with the same options, once per EstimatorOptions::decisions.
@@ -87,14 +87,14 @@ void compareDecisions(const std::string& name, const Recorded& rec, Tally& tally
     // The model is the same code in both: the epipoles are bit for bit the same.
     EXPECT_EQ(a.epipoles.ecx, b.epipoles.ecx) << where;
     EXPECT_EQ(a.epipoles.etx, b.epipoles.etx) << where;
-    // The parallax ratio. Near the thresholds the fast homography is refined as OpenCV's (the same
-    // Levenberg-Marquardt steps from the same DLT, the points rounded to float as OpenCV does): the
-    // homographies then differ by rounding, amplified in the iterations that stop short of
-    // convergence (10 at most): 1e-5 relative on the ratio (measured: 2e-8). Far from them (the DLT's
-    // ratio and RMS at least twice the thresholds) the fast one keeps the DLT: the refinement is then
-    // skipped because it cannot move the ratio by a factor 2 (the decision's margin): 0.5 (measured
-    // on these frames: at most 20 %, outliers_demo). 1.8 = 2 / 1.1 separates the two cases (the
-    // refined ratio below 1.8 x the threshold puts the DLT's below 2 x: refined).
+    // The parallax ratio. Near the thresholds the fast homography is refined: the minimum of the same
+    // transfer error as OpenCV's, on the same float-rounded points; OpenCV's 10 Levenberg-Marquardt
+    // iterations stop short of it by a little: 1e-5 relative on the ratio (measured: 2e-8; the frame
+    // nearest a threshold is 6.5e-6 from it, fig2_a_room_sigma1). Far from them (the DLT's ratio and RMS
+    // at least twice the thresholds) the fast one keeps the DLT: the refinement is then skipped because
+    // it cannot move the ratio by a factor 2 (the decision's margin): 0.5 (measured on these frames:
+    // at most 33 %, outliers_demo). 1.8 = 2 / 1.1 separates the two cases (the refined ratio below
+    // 1.8 x the threshold puts the DLT's below 2 x: refined).
     const bool near = sa.parallax_ratio < 1.8 * sc.epipoles.estimator.min_parallax_ratio ||
                       sa.homography_rms_px < 1.8 * sc.epipoles.estimator.min_parallax_px;
     const double ratio_error = std::fabs(sb.parallax_ratio / sa.parallax_ratio - 1.0);
