@@ -439,20 +439,26 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
   auto inside = [max_depth](double depth) { return depth > 0.0 && depth < max_depth; };
   // Bit k of code: the pair is in front of both cameras for candidate k = (R1, t), (R2, t), (R1, -t), (R2, -t).
   std::size_t good[4] = {0, 0, 0, 0};
+  // Once one candidate wins whatever the pairs left do (it leads every other by more than their number,
+  // or by as many and comes first in OpenCV's order), only its rotation is evaluated: the winner's count
+  // and per-pair result are the same, the losers' counts are no longer needed.
+  int rotations = 2, first_rotation = 0;
   for (std::size_t i = 0; i < pairs.size; ++i) {
     if (mask && !mask[i]) continue;
     // Normalised camera coordinates K^-1 x (by multiplication; the triangulation below divides, as OpenCV).
     const Eigen::Vector3d fc((pairs.current[i].x() - cx) * ifx, (pairs.current[i].y() - cy) * ify, 1.0);
     const Eigen::Vector3d ft((pairs.target[i].x() - cx) * ifx, (pairs.target[i].y() - cy) * ify, 1.0);
     const double aa = fc.squaredNorm(), bb = ft.squaredNorm();  // |R fc| = |fc|
+    const double bt = ft.dot(t);
+    const Eigen::Vector3d ft_x_t = ft.cross(t);
     std::uint8_t code = 0;
-    for (int r = 0; r < 2; ++r) {
+    for (int r = first_rotation; r < first_rotation + rotations; ++r) {
       // The closest points of the two rays: lambda_t ft = lambda_c a + t with a = R fc, in least
       // squares, the 2x2 normal equations [a.a  -a.ft; -a.ft  ft.ft] (lambda_c, lambda_t) = (-a.t, ft.t):
       // lambda_c = Nc / D, lambda_t = Nt / D. Both depths change sign with t, so one solve serves
       // (R, t) and (R, -t). Everything below is kept free of divisions (D > 0 for rays that are not parallel).
       const Eigen::Vector3d a = R[r] * fc;
-      const double ab = a.dot(ft), at = a.dot(t), bt = ft.dot(t);
+      const double ab = a.dot(ft), at = a.dot(t);
       const double D = aa * bb - ab * ab;
       const double Nc = ab * bt - at * bb, Nt = aa * bt - ab * at;
       // OpenCV's linear triangulation lands elsewhere along the rays, within about the gap g between
@@ -460,13 +466,14 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
       // u_t^2 = g^2 aa / D. Where that can put a depth on the other side of 0 or max_depth, the pair is
       // decided as OpenCV decides it (below). Over 6 million pairs of shipped-scenario frames
       // (noise-free and sigma = 1 px) the two decisions differed only within 0.93 uncertainties of a
-      // threshold; the margin is 4. In terms of the unnormalised quantities (g2 = g^2 D^2), "more than
-      // k u_c from 0 and from max_depth" is Nc^2 D > k^2 g2 bb and (|Nc| - max_depth D)^2 D > k^2 g2 bb.
-      const double g2 = (Nt * ft - Nc * a - D * t).squaredNorm();
+      // threshold; the margin is 4. The gap is the triple product over the rays' cross product,
+      // g^2 = (a . (ft x t))^2 / D, so "more than k u_c from 0 and from max_depth" (depths Nc / D) is
+      // Nc^2 > k^2 tau^2 bb and (|Nc| - max_depth D)^2 > k^2 tau^2 bb with tau = a . (ft x t).
+      const double tau = a.dot(ft_x_t);
       constexpr double kMargin2 = 4.0 * 4.0;
-      const double uc2 = kMargin2 * g2 * bb, ut2 = kMargin2 * g2 * aa;
+      const double uc2 = kMargin2 * tau * tau * bb, ut2 = kMargin2 * tau * tau * aa;
       const double dc = std::fabs(Nc) - max_depth * D, dt = std::fabs(Nt) - max_depth * D;
-      const bool certain = D > 0.0 && Nc * Nc * D > uc2 && dc * dc * D > uc2 && Nt * Nt * D > ut2 && dt * dt * D > ut2;
+      const bool certain = D > 0.0 && Nc * Nc > uc2 && dc * dc > uc2 && Nt * Nt > ut2 && dt * dt > ut2;
       bool plus, minus;
       if (certain) {  // NaN fails this test too
         const bool within = dc < 0.0 && dt < 0.0;
@@ -486,6 +493,19 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
     }
     for (int k = 0; k < 4; ++k) good[k] += (code >> k) & 1u;
     if (mask) mask[i] = static_cast<std::uint8_t>(code | 0x10u);  // keep "was set" apart from the codes
+    if (rotations == 2) {
+      const std::size_t left = pairs.size - i - 1;  // at most this many pairs still vote
+      int lead = 0;
+      for (int k = 1; k < 4; ++k)
+        if (good[k] > good[lead]) lead = k;
+      bool decided = true;
+      for (int k = 0; k < 4 && decided; ++k)
+        if (k != lead) decided = good[lead] > good[k] + left || (good[lead] == good[k] + left && lead < k);
+      if (decided) {
+        rotations = 1;
+        first_rotation = lead % 2;
+      }
+    }
   }
   int best = 0;
   for (int k = 1; k < 4; ++k)
