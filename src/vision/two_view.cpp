@@ -306,8 +306,9 @@ Vector8d solveScaled(const Matrix8d& M, const Vector8d& v) {
 
 /// The minimum of the transfer error from \p H (the DLT), the least-squares homography cv::findHomography
 /// (method 0) approaches with its Levenberg-Marquardt iterations: Gauss-Newton steps on the 8x8 normal
-/// equations, damped (Marquardt) only when a step does not lower the error, until a step lowers it by at
-/// most kSettled of itself (or raises it by no more: rounding) or after kMaxEvaluations evaluations. It
+/// equations, damped (Marquardt) only when a step does not lower the error, until a step lowers it (or
+/// would by the linear model, d^T J^T r) by at most kSettled of itself (or raises it by no more: rounding),
+/// or after kMaxEvaluations evaluations. It
 /// converges linearly (the residuals are not zero), by a factor 15-1000 per step on the shipped
 /// scenarios' frames: 3-6 steps. At kSettled = 1e-10 the homography's RMS Sampson distance is within
 /// 2e-8 of OpenCV's (whose 10 iterations stop short of the minimum by that much), its heading (a
@@ -327,6 +328,10 @@ void minimiseTransferError(const SinglePairs& pairs, Eigen::Matrix3d& H) {
     M.diagonal() *= 1.0 + lambda;  // in solveScaled's variables: the unit diagonal + lambda
     const Vector8d d = solveScaled(M, v);
     if (!d.allFinite()) break;
+    if (lambda == 0.0 && d.dot(v) <= kSettled * S) {  // Gauss-Newton's predicted decrease: settled, no evaluation
+      x -= d;
+      break;
+    }
     const Vector8d x_next = x - d;
     double r_next = 0.0;
     const double S_next = transferError(pairs, x_next, &A_next, &v_next, r_next);
