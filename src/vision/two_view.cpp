@@ -478,7 +478,9 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
       constexpr double kMargin2 = 4.0 * 4.0;
       const double uc2 = kMargin2 * tau * tau * bb, ut2 = kMargin2 * tau * tau * aa;
       const double dc = std::fabs(Nc) - max_depth * D, dt = std::fabs(Nt) - max_depth * D;
-      const bool certain = D > 0.0 && Nc * Nc > uc2 && dc * dc > uc2 && Nt * Nt > ut2 && dt * dt > ut2;
+      // D = |a x ft|^2 loses its digits to cancellation for rays closer than ~1e-6 rad (a pure rotation's
+      // matched rays are parallel): those are decided as OpenCV decides them too.
+      const bool certain = D > 1e-12 * aa * bb && Nc * Nc > uc2 && dc * dc > uc2 && Nt * Nt > ut2 && dt * dt > ut2;
       bool plus, minus;
       if (certain) {  // NaN fails this test too
         const bool within = dc < 0.0 && dt < 0.0;
