@@ -3,8 +3,8 @@
 
     prototype_loop.py [--frames 4200] [--points 60] [--sigma-px 1] [--seed 1]
 
-Prints one JSON line: {"frames": ..., "loop_s": ...} (loop_s: wall time of the loop alone, the
-set-up excluded). Per frame, at a 30 Hz control rate (one camera frame per control period):
+Prints one JSON line: {"frames": ..., "loop_s": ..., "loop_cpu_s": ...} (the wall and the CPU time
+of this process, every thread, during the loop alone: the set-up and the imports excluded). Per frame, at a 30 Hz control rate (one camera frame per control period):
 the 60 landmarks projected with R p + t (numpy), Gaussian pixel noise, cv2.findFundamentalMat
 (FM_8POINT), the two epipoles as F's null vectors (numpy SVD), a proportional steering law on
 the epipoles (a stand-in for the sliding-mode law: a few flops either way) and one Euler step of
@@ -53,7 +53,7 @@ def main():
     x, z, phi = -3.0, -8.0, np.radians(-30.0)
     dt, v_max, w_max = 1.0 / 30.0, 0.5, 0.4
 
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     for _ in range(args.frames):
         current = project(points, *camera_in_world(x, z, phi)) + rng.normal(0, args.sigma_px, (args.points, 2))
         F, _mask = cv2.findFundamentalMat(current, target, cv2.FM_8POINT)
@@ -71,8 +71,8 @@ def main():
         x += -v * np.sin(phi) * dt
         z += v * np.cos(phi) * dt
         phi += w * dt
-    loop_s = time.perf_counter() - start
-    print(json.dumps({"frames": args.frames, "points": args.points, "loop_s": loop_s}))
+    loop_s, loop_cpu_s = time.perf_counter() - start, time.process_time() - start_cpu
+    print(json.dumps({"frames": args.frames, "points": args.points, "loop_s": loop_s, "loop_cpu_s": loop_cpu_s}))
 
 
 if __name__ == "__main__":
