@@ -101,7 +101,8 @@ bool homographySampsonRms(const Eigen::Matrix3d& H, const PointPairs& pairs, dou
 }
 
 // ---------------------------------------------------------------------------------------------
-// The least-squares homography (cv::findHomography with method 0, OpenCV 4.6 fundam.cpp).
+// The least-squares homography (cv::findHomography with method 0, OpenCV 4.6 fundam.cpp): the same DLT
+// and the same cost, minimised to convergence.
 
 namespace {
 
@@ -154,9 +155,8 @@ bool smallestBySchurComplement(const Eigen::Matrix3d& S1, const Eigen::Matrix3d&
 }
 
 /// DLT on single-precision points normalised per axis (HomographyEstimatorCallback::runKernel). The
-/// smallest eigenvector of the normal matrix by the 9x9 eigen solver when \p exact (the start of the
-/// refinement, which follows OpenCV's path closely only from OpenCV's DLT), else by its Schur complement.
-bool homographyDlt(const SinglePairs& pairs, bool exact, Eigen::Matrix3d& H) {
+/// smallest eigenvector of the normal matrix by its Schur complement, the 9x9 eigen solver if that does not settle.
+bool homographyDlt(const SinglePairs& pairs, Eigen::Matrix3d& H) {
   const std::size_t n = pairs.size;
   const double count = static_cast<double>(n);
   double cMx = 0.0, cMy = 0.0, cmx = 0.0, cmy = 0.0;  // M: current, m: target (OpenCV's names)
@@ -207,7 +207,7 @@ bool homographyDlt(const SinglePairs& pairs, bool exact, Eigen::Matrix3d& H) {
     return m;
   };
   Eigen::Matrix<double, 9, 1> h;
-  if (!(!exact && smallestBySchurComplement(symmetric(S1), symmetric(Sx), symmetric(Sy), symmetric(Sxy), h))) {
+  if (!(smallestBySchurComplement(symmetric(S1), symmetric(Sx), symmetric(Sy), symmetric(Sxy), h))) {
     Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
     normal.block<3, 3>(0, 0) = normal.block<3, 3>(3, 3) = symmetric(S1);
     normal.block<3, 3>(0, 6) = normal.block<3, 3>(6, 0) = -symmetric(Sx);
@@ -304,54 +304,51 @@ Vector8d solveScaled(const Matrix8d& M, const Vector8d& v) {
   return scale.asDiagonal() * Ms.ldlt().solve(scale.asDiagonal() * v);
 }
 
-/// cv::LMSolver (OpenCV 4.6 levmarq.cpp, after M. Balda's LMSolve) on the homography's transfer
-/// error: the same damping A + lambda diag(A_0), the same gain-ratio schedule, the same stopping
-/// rule (10 iterations, or a step or a residual component below FLT_EPSILON).
-void refineHomography(const SinglePairs& pairs, Eigen::Matrix3d& H) {
-  constexpr int kMaxIterations = 10;
-  constexpr double kRlo = 0.25, kRhi = 0.75;
+/// The minimum of the transfer error from \p H (the DLT), the least-squares homography cv::findHomography
+/// (method 0) approaches with its Levenberg-Marquardt iterations: Gauss-Newton steps on the 8x8 normal
+/// equations, damped (Marquardt) only when a step does not lower the error, until a step lowers it (or
+/// would by the linear model, d^T J^T r) by at most kSettled of itself (or raises it by no more: rounding),
+/// or after kMaxEvaluations evaluations. It
+/// converges linearly (the residuals are not zero), by a factor 15-1000 per step on the shipped
+/// scenarios' frames: 3-6 steps. At kSettled = 1e-10 the homography's RMS Sampson distance is within
+/// 2e-8 of OpenCV's (whose 10 iterations stop short of the minimum by that much), its heading (a
+/// rotation-only frame) within 3e-9 rad (tests/unit/vision/test_decisions_agreement.cpp).
+void minimiseTransferError(const SinglePairs& pairs, Eigen::Matrix3d& H) {
+  constexpr int kMaxEvaluations = 20;
+  constexpr double kSettled = 1e-10;
   Vector8d x;
   x << H(0, 0), H(0, 1), H(0, 2), H(1, 0), H(1, 1), H(1, 2), H(2, 0), H(2, 1);
-  Matrix8d A;
-  Vector8d v;
+  Matrix8d A, A_next;
+  Vector8d v, v_next;
   double r_inf = 0.0;
   double S = transferError(pairs, x, &A, &v, r_inf);
-  const Vector8d D = A.diagonal();
-  double lambda = 1.0, lc = 0.75;
-  for (int iter = 1;; ++iter) {
-    Matrix8d Ap = A;
-    Ap.diagonal() += lambda * D;
-    const Vector8d d = solveScaled(Ap, v);
-    const Vector8d xd = x - d;
-    double rd_inf = 0.0;
-    const double Sd = transferError(pairs, xd, nullptr, nullptr, rd_inf);
-    const double dS = d.dot(2.0 * v - A * d);
-    const double R = (S - Sd) / (std::fabs(dS) > DBL_EPSILON ? dS : 1.0);
-    if (R > kRhi) {
-      lambda *= 0.5;
-      if (lambda < lc) lambda = 0.0;
-    } else if (R < kRlo) {
-      const double t = d.dot(v);
-      double nu = (Sd - S) / (std::fabs(t) > DBL_EPSILON ? t : 1.0) + 2.0;
-      nu = std::min(std::max(nu, 2.0), 10.0);
-      if (lambda == 0.0) {
-        // OpenCV: the largest diagonal entry of A^-1 sets the damping's scale.
-        const Vector8d scale = A.diagonal().cwiseSqrt().cwiseInverse();
-        const Matrix8d As = scale.asDiagonal() * A * scale.asDiagonal();
-        const Vector8d inverse_diagonal =
-            (scale.asDiagonal() * As.ldlt().solve(Matrix8d::Identity()) * scale.asDiagonal()).diagonal();
-        const double maxval = std::max(DBL_EPSILON, inverse_diagonal.cwiseAbs().maxCoeff());
-        lambda = lc = 1.0 / maxval;
-        nu *= 0.5;
-      }
-      lambda *= nu;
+  double lambda = 0.0;
+  for (int k = 0; k < kMaxEvaluations && r_inf >= FLT_EPSILON; ++k) {
+    Matrix8d M = A;
+    M.diagonal() *= 1.0 + lambda;  // in solveScaled's variables: the unit diagonal + lambda
+    const Vector8d d = solveScaled(M, v);
+    if (!d.allFinite()) break;
+    if (lambda == 0.0 && d.dot(v) <= kSettled * S) {  // Gauss-Newton's predicted decrease: settled, no evaluation
+      x -= d;
+      break;
     }
-    if (Sd < S) {
-      x = xd;
-      S = transferError(pairs, x, &A, &v, r_inf);
+    const Vector8d x_next = x - d;
+    double r_next = 0.0;
+    const double S_next = transferError(pairs, x_next, &A_next, &v_next, r_next);
+    const double decrease = S - S_next;
+    if (decrease < -kSettled * S || !std::isfinite(S_next)) {  // worse: damp the step and try again
+      lambda = lambda > 0.0 ? 10.0 * lambda : 1e-3;
+      continue;
     }
-    const bool proceed = iter < kMaxIterations && d.cwiseAbs().maxCoeff() >= FLT_EPSILON && r_inf >= FLT_EPSILON;
-    if (!proceed) break;
+    if (decrease > 0.0) {
+      x = x_next;
+      A = A_next;
+      v = v_next;
+      S = S_next;
+      r_inf = r_next;
+    }
+    if (decrease <= kSettled * S) break;
+    lambda = lambda > 1e-6 ? 0.1 * lambda : 0.0;
   }
   H << x(0), x(1), x(2), x(3), x(4), x(5), x(6), x(7), 1.0;
 }
@@ -368,13 +365,13 @@ bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::M
     buffers.current.push_back(pairs.current[i].cast<float>());
     buffers.target.push_back(pairs.target[i].cast<float>());
   }
-  return homographyDlt({buffers.current.data(), buffers.target.data(), pairs.size}, false, H);
+  return homographyDlt({buffers.current.data(), buffers.target.data(), pairs.size}, H);
 }
 
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H) {
   const SinglePairs single{buffers.current.data(), buffers.target.data(), buffers.current.size()};
-  if (single.size < kMinPointsH || !homographyDlt(single, true, H)) return false;
-  if (single.size > kMinPointsH) refineHomography(single, H);
+  if (single.size < kMinPointsH) return false;
+  if (single.size > kMinPointsH) minimiseTransferError(single, H);
   return H.allFinite();
 }
 
@@ -447,20 +444,26 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
   auto inside = [max_depth](double depth) { return depth > 0.0 && depth < max_depth; };
   // Bit k of code: the pair is in front of both cameras for candidate k = (R1, t), (R2, t), (R1, -t), (R2, -t).
   std::size_t good[4] = {0, 0, 0, 0};
+  // Once one candidate wins whatever the pairs left do (it leads every other by more than their number,
+  // or by as many and comes first in OpenCV's order), only its rotation is evaluated: the winner's count
+  // and per-pair result are the same, the losers' counts are no longer needed.
+  int rotations = 2, first_rotation = 0;
   for (std::size_t i = 0; i < pairs.size; ++i) {
     if (mask && !mask[i]) continue;
     // Normalised camera coordinates K^-1 x (by multiplication; the triangulation below divides, as OpenCV).
     const Eigen::Vector3d fc((pairs.current[i].x() - cx) * ifx, (pairs.current[i].y() - cy) * ify, 1.0);
     const Eigen::Vector3d ft((pairs.target[i].x() - cx) * ifx, (pairs.target[i].y() - cy) * ify, 1.0);
     const double aa = fc.squaredNorm(), bb = ft.squaredNorm();  // |R fc| = |fc|
+    const double bt = ft.dot(t);
+    const Eigen::Vector3d ft_x_t = ft.cross(t);
     std::uint8_t code = 0;
-    for (int r = 0; r < 2; ++r) {
+    for (int r = first_rotation; r < first_rotation + rotations; ++r) {
       // The closest points of the two rays: lambda_t ft = lambda_c a + t with a = R fc, in least
       // squares, the 2x2 normal equations [a.a  -a.ft; -a.ft  ft.ft] (lambda_c, lambda_t) = (-a.t, ft.t):
       // lambda_c = Nc / D, lambda_t = Nt / D. Both depths change sign with t, so one solve serves
       // (R, t) and (R, -t). Everything below is kept free of divisions (D > 0 for rays that are not parallel).
       const Eigen::Vector3d a = R[r] * fc;
-      const double ab = a.dot(ft), at = a.dot(t), bt = ft.dot(t);
+      const double ab = a.dot(ft), at = a.dot(t);
       const double D = aa * bb - ab * ab;
       const double Nc = ab * bt - at * bb, Nt = aa * bt - ab * at;
       // OpenCV's linear triangulation lands elsewhere along the rays, within about the gap g between
@@ -468,13 +471,16 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
       // u_t^2 = g^2 aa / D. Where that can put a depth on the other side of 0 or max_depth, the pair is
       // decided as OpenCV decides it (below). Over 6 million pairs of shipped-scenario frames
       // (noise-free and sigma = 1 px) the two decisions differed only within 0.93 uncertainties of a
-      // threshold; the margin is 4. In terms of the unnormalised quantities (g2 = g^2 D^2), "more than
-      // k u_c from 0 and from max_depth" is Nc^2 D > k^2 g2 bb and (|Nc| - max_depth D)^2 D > k^2 g2 bb.
-      const double g2 = (Nt * ft - Nc * a - D * t).squaredNorm();
+      // threshold; the margin is 4. The gap is the triple product over the rays' cross product,
+      // g^2 = (a . (ft x t))^2 / D, so "more than k u_c from 0 and from max_depth" (depths Nc / D) is
+      // Nc^2 > k^2 tau^2 bb and (|Nc| - max_depth D)^2 > k^2 tau^2 bb with tau = a . (ft x t).
+      const double tau = a.dot(ft_x_t);
       constexpr double kMargin2 = 4.0 * 4.0;
-      const double uc2 = kMargin2 * g2 * bb, ut2 = kMargin2 * g2 * aa;
+      const double uc2 = kMargin2 * tau * tau * bb, ut2 = kMargin2 * tau * tau * aa;
       const double dc = std::fabs(Nc) - max_depth * D, dt = std::fabs(Nt) - max_depth * D;
-      const bool certain = D > 0.0 && Nc * Nc * D > uc2 && dc * dc * D > uc2 && Nt * Nt * D > ut2 && dt * dt * D > ut2;
+      // D = |a x ft|^2 loses its digits to cancellation for rays closer than ~1e-6 rad (a pure rotation's
+      // matched rays are parallel): those are decided as OpenCV decides them too.
+      const bool certain = D > 1e-12 * aa * bb && Nc * Nc > uc2 && dc * dc > uc2 && Nt * Nt > ut2 && dt * dt > ut2;
       bool plus, minus;
       if (certain) {  // NaN fails this test too
         const bool within = dc < 0.0 && dt < 0.0;
@@ -494,6 +500,19 @@ bool cheirality(const Eigen::Matrix3d& E, const Eigen::Matrix3d& K, const PointP
     }
     for (int k = 0; k < 4; ++k) good[k] += (code >> k) & 1u;
     if (mask) mask[i] = static_cast<std::uint8_t>(code | 0x10u);  // keep "was set" apart from the codes
+    if (rotations == 2) {
+      const std::size_t left = pairs.size - i - 1;  // at most this many pairs still vote
+      int lead = 0;
+      for (int k = 1; k < 4; ++k)
+        if (good[k] > good[lead]) lead = k;
+      bool decided = true;
+      for (int k = 0; k < 4 && decided; ++k)
+        if (k != lead) decided = good[lead] > good[k] + left || (good[lead] == good[k] + left && lead < k);
+      if (decided) {
+        rotations = 1;
+        first_rotation = lead % 2;
+      }
+    }
   }
   int best = 0;
   for (int k = 1; k < 4; ++k)
