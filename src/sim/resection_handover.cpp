@@ -20,11 +20,14 @@ ResectionHandover::ResectionHandover(const EpipolesConfig& config, const vision:
   resection_options_.threshold_px = config.resection_threshold_px;
   resection_options_.max_rms_px = config.resection_max_rms_px;
   resection_options_.min_points = config.estimator.min_points;
+  growth_options_.views = config.resection_growth_views;
+  growth_options_.threshold_px = config.resection_threshold_px;
 }
 
 const vision::ReconstructionStats& ResectionHandover::initialize(const vision::Correspondences& frame0) {
   reconstruction_stats_ = vision::reconstructPlanar(frame0, camera_, reconstruction_options_, scene_);
   ready_ = reconstruction_stats_.accepted();
+  growth_.reset(growth_options_);
   pose_ = scene_.initial;
   record_ = HandoverRecord{};
   record_.pose = pose_;
@@ -49,6 +52,7 @@ bool ResectionHandover::update(const vision::Correspondences& frame, bool epipol
   if (!st.accepted()) return false;  // never acted on; the state is kept
   record_.valid = true;
   pose_ = p;
+  growth_.observe(p, frame, camera_, scene_);  // for the next frames
   record_.pose = p;
   const double distance = std::hypot(p.x, p.z);  // [initial distances]
   if (!record_.active && (distance < handover_distance_ || epipolar_degenerate))

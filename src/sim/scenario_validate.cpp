@@ -11,6 +11,7 @@
 
 #include "episervo/sim/controllers.h"
 #include "episervo/sim/scenario.h"
+#include "episervo/vision/planar_reconstruction.h"
 
 namespace episervo {
 namespace sim {
@@ -90,6 +91,11 @@ void EpipolesConfig::validate() const {
                       "expected a number in (0, 1], got " + show(handover_distance));
   common::requirePositive(resection_threshold_px, "EpipolesConfig::resection_threshold_px");
   common::requirePositive(resection_max_rms_px, "EpipolesConfig::resection_max_rms_px");
+  common::requireAtLeast(resection_growth_views, 0, "EpipolesConfig::resection_growth_views");
+  if (resection_growth_views > vision::ReconstructionGrowth::kMaxViews)
+    throw ConfigError(&resection_growth_views, "EpipolesConfig::resection_growth_views",
+                      "expected at most " + std::to_string(vision::ReconstructionGrowth::kMaxViews) + ", got " +
+                          std::to_string(resection_growth_views));
 }
 
 void ControllerConfig::validate() const {

@@ -446,5 +446,146 @@ bool PlanarResection::linearGuess(const CameraModel &camera, double threshold_px
   return true;
 }
 
+void GrowthOptions::validate() const {
+  if (views < 0 || views > ReconstructionGrowth::kMaxViews)
+    fail("GrowthOptions", "views", "must be in [0, ReconstructionGrowth::kMaxViews]");
+  if (!(min_angle_rad >= 0.0) || !std::isfinite(min_angle_rad)) fail("GrowthOptions", "min_angle_rad", "must be >= 0");
+  if (!(threshold_px > 0.0) || !std::isfinite(threshold_px)) fail("GrowthOptions", "threshold_px", "must be > 0");
+}
+
+void ReconstructionGrowth::reset(const GrowthOptions &options) {
+  options.validate();
+  options_ = options;
+  candidates_.clear();
+  added_ = 0;
+}
+
+std::size_t ReconstructionGrowth::observe(const geometry::Pose2 &pose, const Correspondences &frame,
+                                          const CameraModel &camera, Reconstruction &scene) {
+  if (options_.views == 0) return 0;
+  const Eigen::Matrix3d R = rotationWorldFromCamera(pose.phi);
+  const double cos_min = std::cos(options_.min_angle_rad);
+  std::size_t added = 0;
+  std::size_t s = 0, c = 0;  // cursors in scene.ids and candidates_ (both increasing)
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const int id = frame.ids[i];
+    if (!frame.current[i].allFinite() || !frame.target[i].allFinite()) continue;
+    while (s < scene.ids.size() && scene.ids[s] < id) ++s;
+    if (s < scene.ids.size() && scene.ids[s] == id) continue;  // already in the scene
+    // Parallax of this observation: the angle between its ray and the target's.
+    const Eigen::Vector3d d = R * normalised(frame.current[i], camera), dt = normalised(frame.target[i], camera);
+    if (d.dot(dt) > cos_min * d.norm() * dt.norm()) continue;
+    while (c < candidates_.size() && candidates_[c].id < id) ++c;
+    if (c == candidates_.size() || candidates_[c].id != id) {
+      Candidate fresh;
+      fresh.id = id;
+      candidates_.insert(candidates_.begin() + static_cast<std::ptrdiff_t>(c), fresh);  // first sighting only
+    }
+    Candidate &k = candidates_[c];
+    if (k.done) continue;
+    k.poses[static_cast<std::size_t>(k.n)] = Eigen::Vector3d(pose.x, pose.z, pose.phi);
+    k.pixels[static_cast<std::size_t>(k.n)] = frame.current[i];
+    ++k.n;
+    if (k.n < options_.views) continue;
+    Eigen::Vector3d X;
+    int worst = 0;
+    if (!triangulate(k, frame.target[i], camera, X, worst)) {
+      // Drop the observation farthest from the point (e.g. one frame's random point) and collect another.
+      for (int j = worst; j + 1 < k.n; ++j) {
+        k.poses[static_cast<std::size_t>(j)] = k.poses[static_cast<std::size_t>(j) + 1];
+        k.pixels[static_cast<std::size_t>(j)] = k.pixels[static_cast<std::size_t>(j) + 1];
+      }
+      --k.n;
+      continue;
+    }
+    k.done = true;
+    scene.ids.insert(scene.ids.begin() + static_cast<std::ptrdiff_t>(s), id);
+    scene.points.insert(scene.points.begin() + static_cast<std::ptrdiff_t>(s), X);
+    ++s;
+    ++added;
+  }
+  added_ += added;
+  return added;
+}
+
+bool ReconstructionGrowth::triangulate(const Candidate &c, const Eigen::Vector2d &target, const CameraModel &camera,
+                                       Eigen::Vector3d &X, int &worst) const {
+  // Weights: the target view as all n current views together.
+  const double n = static_cast<double>(c.n), wt = n;
+  const Eigen::Vector3d nt = normalised(target, camera);
+  // Linear start: the point nearest to every ray (weighted), sum w (I - d d^T)(X - C) = 0.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  auto addRay = [&](const Eigen::Vector3d &C, const Eigen::Vector3d &dir, double w) {
+    const Eigen::Vector3d d = dir.normalized();
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
+    A.noalias() += w * P;
+    b.noalias() += w * P * C;
+  };
+  addRay(Eigen::Vector3d::Zero(), nt, wt);
+  for (int j = 0; j < c.n; ++j) {
+    const Eigen::Vector3d &p = c.poses[static_cast<std::size_t>(j)];
+    addRay(Eigen::Vector3d(p(0), 0.0, p(1)),
+           rotationWorldFromCamera(p(2)) * normalised(c.pixels[static_cast<std::size_t>(j)], camera), 1.0);
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  X = ldlt.solve(b);
+  if (!X.allFinite()) return false;
+  // Gauss-Newton on the normalised reprojection errors (2 per view).
+  auto view = [&](int j, Eigen::Vector3d &C, Eigen::Matrix3d &Rt, Eigen::Vector3d &obs, double &w) {
+    if (j < 0) {
+      C.setZero();
+      Rt.setIdentity();
+      obs = nt;
+      w = wt;
+    } else {
+      const Eigen::Vector3d &p = c.poses[static_cast<std::size_t>(j)];
+      C = Eigen::Vector3d(p(0), 0.0, p(1));
+      Rt = rotationWorldFromCamera(p(2)).transpose();
+      obs = normalised(c.pixels[static_cast<std::size_t>(j)], camera);
+      w = 1.0;
+    }
+  };
+  Eigen::Vector3d C, obs;
+  Eigen::Matrix3d Rt;
+  double w = 1.0;
+  for (int it = 0; it < 10; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+    for (int j = -1; j < c.n; ++j) {
+      view(j, C, Rt, obs, w);
+      const Eigen::Vector3d Y = Rt * (X - C);
+      if (!(Y.z() > 0.0)) return false;
+      const double iz = 1.0 / Y.z();
+      const Eigen::Vector2d r(Y.x() * iz - obs.x(), Y.y() * iz - obs.y());
+      Eigen::Matrix<double, 2, 3> P;
+      P << iz, 0.0, -Y.x() * iz * iz, 0.0, iz, -Y.y() * iz * iz;
+      const Eigen::Matrix<double, 2, 3> J = P * Rt;
+      JtJ.noalias() += w * J.transpose() * J;
+      Jtr.noalias() += w * J.transpose() * r;
+    }
+    const Eigen::Vector3d step = JtJ.ldlt().solve(Jtr);
+    if (!step.allFinite()) return false;
+    X -= step;
+    if (step.norm() < 1e-12 * X.norm()) break;
+  }
+  // Every view within the threshold, in pixels; the worst current view otherwise.
+  double worst_err = -1.0;
+  bool ok = true;
+  for (int j = -1; j < c.n; ++j) {
+    view(j, C, Rt, obs, w);
+    const Eigen::Vector3d Y = Rt * (X - C);
+    double err = std::numeric_limits<double>::infinity();
+    if (Y.z() > 0.0)
+      err = std::hypot(camera.alphaX() * (Y.x() / Y.z() - obs.x()), camera.alphaY() * (Y.y() / Y.z() - obs.y()));
+    if (!(err < options_.threshold_px)) ok = false;
+    if (j >= 0 && err > worst_err) {
+      worst_err = err;
+      worst = j;
+    }
+  }
+  return ok && X.allFinite();
+}
+
 }  // namespace vision
 }  // namespace episervo

@@ -71,6 +71,8 @@ private:
   vision::Reconstruction scene_;
   vision::ReconstructionStats reconstruction_stats_;
   vision::PlanarResection resection_;
+  vision::GrowthOptions growth_options_;
+  vision::ReconstructionGrowth growth_;  ///< landmarks added to scene_ from resected frames
   geometry::Pose2 pose_;  ///< last accepted resected pose (C0 after initialize())
   HandoverRecord record_;
 };

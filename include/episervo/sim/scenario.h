@@ -70,6 +70,9 @@ struct EpipolesConfig {
   Handover handover = Handover::Off;
   double handover_distance = 0.2;       ///< hand over below this resected distance [initial distances], in (0, 1]
   double resection_threshold_px = 4.0;  ///< resection inlier threshold (reprojection error) [px]; 3/4 of it for the reconstruction's Sampson distance; > 0
+  /// Grow the hand-over's scene from resected frames (vision::ReconstructionGrowth): a landmark not reconstructed from
+  /// (initial, target) is triangulated after this many observations; 0: off; in [0, 16].
+  int resection_growth_views = 8;
   double resection_max_rms_px = 3.0;    ///< refuse a resection whose inliers' RMS reprojection error exceeds this [px], > 0
   void validate() const;
 };

@@ -31,6 +31,7 @@
 /// (vision/camera.h). Eigen only (no OpenCV).
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -150,6 +151,60 @@ class PlanarResection {
   std::vector<Eigen::Vector2d> pixels_;  ///< their image points
   std::vector<std::uint8_t> inlier_;
   std::vector<double> norms_;  ///< reprojection errors, for the median
+};
+
+/// Options of ReconstructionGrowth.
+struct GrowthOptions {
+  /// Current-image observations of a landmark (from frames whose camera was resected) before it is triangulated;
+  /// 0: no growth; at most ReconstructionGrowth::kMaxViews.
+  int views = 8;
+  /// An observation is collected only when its ray and the target's make at least this angle [rad] (the depth of a
+  /// point seen with less parallax would be noise), >= 0.
+  double min_angle_rad = 0.02;
+  /// The triangulated point must reproject within this [px] in the target view and in every collected view, > 0.
+  double threshold_px = 4.0;
+  /// \throws std::invalid_argument naming the first offending field.
+  void validate() const;
+};
+
+/// Adds to a Reconstruction the landmarks that the pair (initial, target) did not give: those the initial camera did
+/// not see, or saw with too little parallax, or rejected. The robot turns towards the target on the way, so a start
+/// turned away from it sees few of the landmarks the target sees (the room: 21-28 of 66 at 22-24 deg off), and the
+/// resection near the goal, whose error is that of the target image's noise averaged over the points, has only those.
+/// Each frame whose camera was resected (pose known, in initial distances) gives one observation of every matched
+/// landmark not yet in the scene; after GrowthOptions::views of them the landmark is triangulated from the target ray
+/// and those rays (a linear least-squares point, then Gauss-Newton on the normalised reprojection error, the target
+/// view weighted as all the current views together, as in the two-view reconstruction where each image has one
+/// view) and added when it reprojects within the threshold in every view; otherwise the observation farthest from it
+/// is dropped (a random point of one frame) and collection goes on. The target pixels are the target image's (fixed).
+/// Candidates are kept in fixed-size slots: memory is allocated only when a landmark is first seen.
+class ReconstructionGrowth {
+ public:
+  static constexpr int kMaxViews = 16;
+  /// Forgets every candidate; \p options are validated.
+  void reset(const GrowthOptions &options);
+  /// One frame: \p frame (ids increasing, current = this image, target = the target image), \p pose the camera's
+  /// accepted resected pose [initial distances, rad], \p camera the believed intrinsics. Adds the landmarks that are
+  /// ready to \p scene (ids kept increasing) and returns how many.
+  std::size_t observe(const geometry::Pose2 &pose, const Correspondences &frame, const CameraModel &camera,
+                      Reconstruction &scene);
+  std::size_t added() const { return added_; }  ///< landmarks added since reset()
+
+ private:
+  struct Candidate {
+    int id = 0;
+    bool done = false;                             ///< added to the scene
+    int n = 0;                                     ///< observations collected
+    std::array<Eigen::Vector3d, kMaxViews> poses;  ///< (x, z, phi) of each observing camera
+    std::array<Eigen::Vector2d, kMaxViews> pixels;
+  };
+  /// Triangulates \p c against \p target; true and \p X when every view is within the threshold, else false and
+  /// \p worst: the current view with the largest reprojection error.
+  bool triangulate(const Candidate &c, const Eigen::Vector2d &target, const CameraModel &camera, Eigen::Vector3d &X,
+                   int &worst) const;
+  GrowthOptions options_;
+  std::vector<Candidate> candidates_;  ///< increasing id
+  std::size_t added_ = 0;
 };
 
 /// Projection of a world point into a planar camera at \p pose (conventions

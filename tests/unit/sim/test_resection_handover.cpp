@@ -155,3 +155,36 @@ TEST(ResectionHandover, UnavailableWithoutAReconstruction) {
   EXPECT_FALSE(h.record().used);
   EXPECT_FALSE(h.update(rig.frame(rig.at(0.05)), false, true));
 }
+
+// The scene grows from the resected frames (epipoles.resection_growth_views): a start turned away from the target sees
+// part of the scene; the landmarks seen on the way in are added, and the measurement stays that of the true pose.
+// With 0 views the scene is the reconstruction's.
+TEST(ResectionHandover, TheSceneGrowsOnTheWayIn) {
+  for (int views : {0, 8}) {
+    Rig rig;
+    rig.start = {3.0, -9.0, -25.0 * kDeg};
+    rig.d0 = std::hypot(rig.start.x, rig.start.z);
+    rig.config.resection_growth_views = views;
+    sim::ResectionHandover h(rig.config, rig.camera, 1, true);
+    ASSERT_TRUE(h.initialize(rig.frame(rig.start)).accepted());
+    const std::size_t initial = h.reconstruction().size();
+    for (int k = 1; k <= 60; ++k) {
+      const double r = 1.0 - k / 60.0 * 0.9;
+      h.update(rig.frame({r * rig.start.x, r * rig.start.z, r * rig.start.phi}), true, false);
+      ASSERT_TRUE(h.record().valid) << k;
+    }
+    const eg::Pose2 truth{0.004, -0.01, 0.2 * kDeg};
+    ASSERT_TRUE(h.update(rig.frame(truth), false, true));
+    episervo::control::EpipoleMeasurement m;
+    h.fill(m);
+    expectMeasurementOf(truth, rig.start, m, "views " + std::to_string(views));
+    const ev::Correspondences goal = rig.frame(truth);
+    std::printf("views %d: %zu landmarks reconstructed, %zu after the path, %zu seen at the goal\n", views, initial,
+                h.reconstruction().size(), goal.size());
+    if (views == 0) {
+      EXPECT_EQ(h.reconstruction().size(), initial);
+    } else {
+      EXPECT_GE(h.reconstruction().size(), initial + 10);
+    }
+  }
+}

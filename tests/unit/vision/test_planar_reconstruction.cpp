@@ -306,3 +306,188 @@ TEST(PlanarResection, RefusesTooFewPointsAndGarbage) {
   bad.threshold_px = 0.0;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
+
+namespace {
+
+/// A start turned 22 deg away from the target (one of the room sweep's lateral misses): the initial image sees few of
+/// the landmarks the target sees.
+const eg::Pose2 kTurnedAway{3.4, -8.3, -22.4 * kDeg};
+
+/// The camera on a straight path from \p start (r = 1) to the goal (r = 0), its heading turned linearly to 0.
+eg::Pose2 onPath(const eg::Pose2& start, double r) { return {r * start.x, r * start.z, r * start.phi}; }
+
+struct GrowthRun {
+  std::size_t initial = 0, final = 0;  // reconstructed landmarks
+  eg::Pose2 goal;                      // resected at the goal [initial distances]
+  bool goal_accepted = false;
+  double worst_point = 0.0;  // largest relative depth error of an added point (see growAlongPath)
+};
+
+/// A run along onPath() from \p start in \p frames frames: the reconstruction from (initial, target), then at every
+/// frame the resection (warm start) and, with \p views > 0, the growth; finally the resection at the goal. sigma and
+/// outliers on every image (the target's drawn once).
+GrowthRun growAlongPath(const eg::Pose2& start, int views, double sigma, double outliers, std::uint64_t seed,
+                        int frames = 240) {
+  const ev::Scene scene = roomScene();
+  const ev::CameraModel cam = ev::testing::paperCamera();
+  const double d0 = std::hypot(start.x, start.z);
+  ec::Random rng(seed, 0), rng_target(seed, 1);
+  ev::ImagePoints target;
+  ev::projectLandmarks(scene, eg::Pose2{}, cam, target);
+  ev::addPixelNoise(target.pixels, sigma, rng_target);
+  auto frameAt = [&](const eg::Pose2& pose, ev::Correspondences& m) {
+    ev::ImagePoints current;
+    ev::projectLandmarks(scene, pose, cam, current);
+    ev::matchCorrespondences(current, target, m);
+    ev::corruptCurrentPoints(m, {sigma, outliers}, cam, rng);
+  };
+  GrowthRun out;
+  ev::Correspondences m;
+  frameAt(start, m);
+  ev::ReconstructionOptions ro;
+  ro.seed = seed;
+  ev::Reconstruction rec;
+  EXPECT_TRUE(ev::reconstructPlanar(m, cam, ro, rec).accepted());
+  out.initial = rec.size();
+  const std::vector<int> initial_ids = rec.ids;
+  ev::GrowthOptions go;
+  go.views = views;
+  ev::ReconstructionGrowth growth;
+  growth.reset(go);
+  ev::PlanarResection resection;
+  eg::Pose2 p = rec.initial;
+  for (int k = 1; k <= frames; ++k) {
+    frameAt(onPath(start, 1.0 - static_cast<double>(k) / frames), m);
+    if (resection.resect(rec, m.ids, m.current, cam, {}, p).accepted()) growth.observe(p, m, cam, rec);
+  }
+  out.final = rec.size();
+  EXPECT_EQ(growth.added(), out.final - out.initial);
+  EXPECT_TRUE(std::is_sorted(rec.ids.begin(), rec.ids.end()));
+  EXPECT_TRUE(std::adjacent_find(rec.ids.begin(), rec.ids.end()) == rec.ids.end()) << "an id twice";
+  // Depth along the target ray against the truth: the reconstruction's own error (C0's heading and bearing) distorts
+  // every depth alike, so each point is compared with the median of the points from (initial, target).
+  std::vector<double> ratio(rec.size()), initial_ratios;
+  std::vector<std::uint8_t> from_initial(rec.size(), 0);
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const auto& P = scene.landmarks[static_cast<std::size_t>(rec.ids[k])].position;
+    ratio[k] = rec.points[k].z() * d0 / P[2];
+    if (std::find(initial_ids.begin(), initial_ids.end(), rec.ids[k]) != initial_ids.end()) {
+      from_initial[k] = 1;
+      initial_ratios.push_back(ratio[k]);
+    }
+  }
+  std::nth_element(initial_ratios.begin(), initial_ratios.begin() + initial_ratios.size() / 2, initial_ratios.end());
+  const double median = initial_ratios[initial_ratios.size() / 2];
+  for (std::size_t k = 0; k < rec.size(); ++k)
+    if (!from_initial[k]) out.worst_point = std::max(out.worst_point, std::fabs(ratio[k] / median - 1.0));
+  frameAt(eg::Pose2{}, m);
+  out.goal_accepted = resection.resect(rec, m.ids, m.current, cam, {}, p).accepted();
+  out.goal = p;
+  return out;
+}
+
+}  // namespace
+
+// Noise-free: the landmarks the turned-away start did not see are added on the way, each exact up to the scale, and the
+// resection at the goal stays exact; views = 0 adds nothing.
+TEST(ReconstructionGrowth, NoiseFreeAddsTheLandmarksSeenOnTheWayExactly) {
+  const GrowthRun off = growAlongPath(kTurnedAway, 0, 0.0, 0.0, 1);
+  EXPECT_EQ(off.final, off.initial);
+  const GrowthRun on = growAlongPath(kTurnedAway, 8, 0.0, 0.0, 1);
+  std::printf("noise-free: %zu landmarks from (initial, target), %zu after the path\n", on.initial, on.final);
+  EXPECT_GE(on.final, on.initial + 15);
+  EXPECT_LE(on.worst_point, 1e-9);
+  ASSERT_TRUE(on.goal_accepted);
+  EXPECT_LE(std::hypot(on.goal.x, on.goal.z), 1e-9);
+  EXPECT_LE(std::fabs(on.goal.phi), 1e-9);
+}
+
+// sigma = 1 px: the resection at the goal, whose error is mostly the target image's noise averaged over the
+// reconstructed landmarks, is more accurate with the grown scene. Over 40 runs (the same images with and without
+// growth) the RMS lateral error at the goal must shrink by at least 20 %.
+TEST(ReconstructionGrowth, UnderOnePixelNoiseTheGoalIsResectedMoreAccurately) {
+  const eg::Pose2 start = kTurnedAway;
+  const double d0 = std::hypot(start.x, start.z);
+  double off2 = 0.0, on2 = 0.0, offphi2 = 0.0, onphi2 = 0.0;
+  std::size_t n_off = 0, n_on = 0;
+  const int runs = 40;
+  for (int t = 0; t < runs; ++t) {
+    const GrowthRun off = growAlongPath(start, 0, 1.0, 0.0, 300 + static_cast<std::uint64_t>(t));
+    const GrowthRun on = growAlongPath(start, 8, 1.0, 0.0, 300 + static_cast<std::uint64_t>(t));
+    off2 += std::pow(off.goal.x * d0, 2);
+    on2 += std::pow(on.goal.x * d0, 2);
+    offphi2 += std::pow(off.goal.phi, 2);
+    onphi2 += std::pow(on.goal.phi, 2);
+    n_off += off.final;
+    n_on += on.final;
+    ASSERT_TRUE(off.goal_accepted && on.goal_accepted) << t;
+  }
+  const double off = std::sqrt(off2 / runs), on = std::sqrt(on2 / runs);
+  std::printf(
+      "sigma = 1 px, %d runs: landmarks %.1f -> %.1f; RMS x at the goal %.2f cm -> %.2f cm, phi %.3f -> %.3f deg\n",
+      runs, static_cast<double>(n_off) / runs, static_cast<double>(n_on) / runs, 100 * off, 100 * on,
+      std::sqrt(offphi2 / runs) / kDeg, std::sqrt(onphi2 / runs) / kDeg);
+  EXPECT_LE(on, 0.8 * off);
+  EXPECT_LE(std::sqrt(onphi2 / runs), std::sqrt(offphi2 / runs));
+}
+
+// 20 % outliers in every current image, no noise: a random point enters a landmark's views at about 1 frame in 5; the
+// views that do not agree are dropped. A random point within the 4 px threshold of the true one cannot be told from it
+// (measured: one added point in these 5 runs, 1.7 % off in depth; 4 px in one view of 8 at the 0.02 rad parallax of
+// 12 px is up to 4 %); a random point farther off would leave the point tens of per cent away. Bounds: every added
+// point within 5 %, the goal resected within 1e-3 d0 (the rest are exact, and the goal of 4 runs of 5 within 1e-9).
+TEST(ReconstructionGrowth, OutliersAreDroppedFromTheViews) {
+  int exact = 0;
+  for (std::uint64_t seed = 500; seed < 505; ++seed) {
+    const GrowthRun on = growAlongPath(kTurnedAway, 8, 0.0, 0.2, seed);
+    EXPECT_GE(on.final, on.initial + 15) << seed;
+    EXPECT_LE(on.worst_point, 0.05) << seed;
+    ASSERT_TRUE(on.goal_accepted) << seed;
+    const double goal = std::hypot(on.goal.x, on.goal.z);
+    EXPECT_LE(goal, 1e-3) << seed;
+    exact += on.worst_point <= 1e-6 && goal <= 1e-9 ? 1 : 0;
+  }
+  EXPECT_GE(exact, 4);
+}
+
+// sigma = 1 px and 20 % outliers: the goal resected more accurately with the grown scene (RMS x over 20 runs at least
+// 20 % smaller, over the runs whose goal resection both accept), and never refused with it.
+TEST(ReconstructionGrowth, TwentyPercentOutliersAndOnePixelNoise) {
+  const eg::Pose2 start = kTurnedAway;
+  const double d0 = std::hypot(start.x, start.z);
+  double off2 = 0.0, on2 = 0.0;
+  int both = 0, refused_off = 0;
+  const int runs = 20;
+  for (int t = 0; t < runs; ++t) {
+    const GrowthRun off = growAlongPath(start, 0, 1.0, 0.2, 400 + static_cast<std::uint64_t>(t));
+    const GrowthRun on = growAlongPath(start, 8, 1.0, 0.2, 400 + static_cast<std::uint64_t>(t));
+    EXPECT_TRUE(on.goal_accepted) << t;
+    EXPECT_GE(on.final, on.initial + 10) << t;
+    refused_off += off.goal_accepted ? 0 : 1;
+    if (!off.goal_accepted || !on.goal_accepted) continue;
+    ++both;
+    off2 += std::pow(off.goal.x * d0, 2);
+    on2 += std::pow(on.goal.x * d0, 2);
+  }
+  ASSERT_GE(both, runs / 2);
+  const double off = std::sqrt(off2 / both), on = std::sqrt(on2 / both);
+  std::printf(
+      "20 %% outliers, sigma = 1 px, %d runs: RMS x at the goal %.2f cm -> %.2f cm (%d runs; without growth "
+      "%d goal resections refused)\n",
+      runs, 100 * off, 100 * on, both, refused_off);
+  EXPECT_LE(on, 0.8 * off);
+}
+
+TEST(ReconstructionGrowth, OptionsAreValidated) {
+  ev::GrowthOptions bad;
+  bad.views = ev::ReconstructionGrowth::kMaxViews + 1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad.views = -1;
+  EXPECT_THROW(ev::ReconstructionGrowth().reset(bad), std::invalid_argument);
+  bad = ev::GrowthOptions{};
+  bad.threshold_px = 0.0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = ev::GrowthOptions{};
+  bad.min_angle_rad = -0.1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
