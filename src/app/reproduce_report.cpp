@@ -105,15 +105,15 @@ void claimNoise(const Reproduction& r, Claims& claims) {
   const geometry::Pose2& f = c->summary.final_pose;
   const double phi = f.phi * kRadToDeg;
   // Decided at the bounds every other claim uses (sim.converged_x_m, sim.converged_phi_deg of the
-  // shipped defaults: 1 cm, 0.5 deg); the looser bounds of fig6_noise.yaml (3 cm, 1 deg) are named
-  // when the claim holds only with them.
+  // shipped defaults: 1 cm, 0.5 deg); the looser bound of fig6_noise.yaml (3 cm, 0.5 deg: issue 15's on
+  // the room at sigma = 1 px, README "Noise on the room") is named when the claim holds only with it.
   const double strict_x = 0.01, strict_phi = 0.5;
   const bool strict = std::fabs(f.x) <= strict_x && std::fabs(phi) <= strict_phi;
-  const bool loose = std::fabs(f.x) <= 0.03 && std::fabs(phi) <= 1.0;
+  const bool loose = std::fabs(f.x) <= 0.03 && std::fabs(phi) <= 0.5;
   const std::string bounds = strict  ? "within the bounds of the other claims, 1 cm and 0.5°"
                              : loose ? "**not within 1 cm and 0.5°** (the bounds of the other claims); it holds only "
-                                       "with fig6_noise.yaml's looser 3 cm and 1°"
-                                     : "outside 1 cm and 0.5°, and outside fig6_noise.yaml's looser 3 cm and 1°";
+                                       "with fig6_noise.yaml's looser 3 cm (and 0.5°)"
+                                     : "outside 1 cm and 0.5°, and outside fig6_noise.yaml's looser 3 cm and 0.5°";
   claims.add("Image noise: x and φ corrected, the depth not (Fig. 6)", true, strict,
              "final x = " + signedFixed(f.x * 100.0, 2) + " cm, φ = " + signedFixed(phi, 3) + "°: " + bounds +
                  "; depth z = " + signedFixed(f.z, 3) + " m, " +

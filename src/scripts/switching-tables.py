@@ -14,7 +14,7 @@ Runs, under `nice -n 10`, J cases at a time (default 2) in a temporary folder it
   3. config/scenarios/fig2_{a,b,c}.yaml with estimated epipoles, no noise, `camera.rate_hz` 30,
      `sim.dt_s` 0.01, on the room (scenes/default.yaml) and the cloud (scenes/cloud.yaml), the three
      switchings (18 runs);
-  4. config/scenarios/fig6_noise.yaml (sigma = 1 px), `sim.seed` 1..10, on the cloud (its scene) and
+  4. config/scenarios/fig6_noise_cloud.yaml (sigma = 1 px), `sim.seed` 1..10, on the cloud (its scene) and
      the room, sign and saturation (40 runs);
   5. config/scenarios/small_robot.yaml at the ten starts, both periods (20 runs), and the file itself
      with `controller.switching=sign` (1 run).
@@ -158,7 +158,7 @@ def cases():
                 sets = ["controller.switching=" + sw, "sim.seed=%d" % seed]
                 if scene == "room":
                     sets.append("scene=" + path)
-                c.append((("noise", scene, sw, seed), os.path.join(SCENARIOS, "fig6_noise.yaml"), sets))
+                c.append((("noise", scene, sw, seed), os.path.join(SCENARIOS, "fig6_noise_cloud.yaml"), sets))
     return c
 
 

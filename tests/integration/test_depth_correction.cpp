@@ -154,7 +154,7 @@ TEST(DepthUnobservable, OnTheTargetsAxisKeepsStepOne) {
 
 // Estimated epipoles: the (current, initial) pair estimated like the (current, target) one.
 TEST(DepthEstimated, NoiseOnePixelOverTenSeeds) {
-  const std::string path = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/depth_correction_noise.yaml";
+  const std::string path = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/depth_correction_noise_cloud.yaml";
   auto job = [&](int seed) {
     const sim::Scenario sc = io::loadScenario(path, {"sim.seed=" + std::to_string(seed)});
     const episervo::vision::Scene scene = io::loadScene(sc.scene);

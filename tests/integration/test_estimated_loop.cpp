@@ -114,8 +114,9 @@ TEST_P(EstimatedFig2Planar, NoiseFreeConvergesWithin2cmAnd1Degree) { expectNoise
 INSTANTIATE_TEST_SUITE_P(Estimators, EstimatedFig2Planar, ::testing::Values("planar", "planar_ransac"));
 
 TEST(EstimatedNoise, PaperNoiseExperimentOver10Seeds) {
-  // (-7, -20, -12 deg), sigma = 1 px on both images, T = 120 s, FM_8POINT (config/scenarios/fig6_noise.yaml).
-  expectNoiseBounds(runSeeds("fig6_noise", {}), "sigma = 1 px");
+  // (-7, -20, -12 deg), sigma = 1 px on both images, T = 120 s, FM_8POINT, the cloud scene
+  // (config/scenarios/fig6_noise_cloud.yaml).
+  expectNoiseBounds(runSeeds("fig6_noise_cloud", {}), "sigma = 1 px");
 }
 
 TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
@@ -123,8 +124,8 @@ TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
   // re-fitted F within 3 px Sampson distance (3 sigma), those behind a camera dropped
   // (epipoles.refit_threshold_px). The bounds. Measured: median |x| 1.65 cm, worst 3.45 cm,
   // worst |phi| 0.64 deg (OpenCV's mask alone: 3.7 cm, 4.8 cm, 0.99 deg).
-  expectNoiseBounds(runSeeds("fig6_noise", {"camera.outlier_ratio=0.2", "epipoles.estimator=usac_accurate",
-                                            "epipoles.ransac_threshold_px=2", "epipoles.refit_threshold_px=3"}),
+  expectNoiseBounds(runSeeds("fig6_noise_cloud", {"camera.outlier_ratio=0.2", "epipoles.estimator=usac_accurate",
+                                                  "epipoles.ransac_threshold_px=2", "epipoles.refit_threshold_px=3"}),
                     "sigma = 1 px + 20 % outliers, USAC_ACCURATE + refit");
 }
 
@@ -133,7 +134,7 @@ TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {
   // refused by the residual gate (epipoles.max_sampson_rms_px, 8 px; sigma = 1 px gives < 2 px).
   // (a) From the start: the first estimate is refused, so the scenario is refused (exit 2 in the CLI).
   {
-    const sim::Scenario sc = io::loadScenario(scenarioPath("fig6_noise"), {"camera.outlier_ratio=0.2"});
+    const sim::Scenario sc = io::loadScenario(scenarioPath("fig6_noise_cloud"), {"camera.outlier_ratio=0.2"});
     const episervo::vision::Scene scene = io::loadScene(sc.scene);
     try {
       sim::Simulation s(sc, &scene);
@@ -145,8 +146,8 @@ TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {
   }
   // (b) A 2 s burst in the run (200 rows at dt = 10 ms): every burst frame refused, zero command
   // while refused, and the servo resumes after it (the gate does not count as degenerate: no stop).
-  const Outcome o = run("fig6_noise", {"sim.duration_s=20", "faults.outlier_burst_start_s=5",
-                                       "faults.outlier_burst_duration_s=2", "faults.outlier_burst_ratio=0.2"});
+  const Outcome o = run("fig6_noise_cloud", {"sim.duration_s=20", "faults.outlier_burst_start_s=5",
+                                             "faults.outlier_burst_duration_s=2", "faults.outlier_burst_ratio=0.2"});
   expectSafe(o, "fm_8point with an outlier burst");
   EXPECT_GE(o.refused_rows, 195) << "the burst's frames must be refused";
   EXPECT_LE(o.refused_rows, 260) << "and little else";

@@ -6,7 +6,7 @@
 //    |x| <= 2 cm, |phi| <= 0.5 deg, and the robot's acceleration within the limits.
 //  - Estimated epipoles, noise-free, 30 Hz camera, room scene: over the last 20 s of the Fig. 2 runs
 //    at most 5 reversals of w and |phi| <= 0.2 deg at every row.
-//  - sigma = 1 px (fig6_noise, cloud scene): the terminal heading within +-0.3 deg over the last
+//  - sigma = 1 px (fig6_noise_cloud): the terminal heading within +-0.3 deg over the last
 //    20 s, without a limit cycle (the heading's frame-to-frame fluctuation is not alternating).
 //  - A quarter of the 200-pose sweep at 1/30 s (config/sweeps/poses_analytic_30hz.yaml) succeeds.
 #include <gtest/gtest.h>
@@ -206,7 +206,7 @@ TEST(SmoothEstimated, Fig2PosesSettleInTheRoomWithoutALimitCycle) {
   }
 }
 
-// sigma = 1 px on the cloud scene (fig6_noise): the terminal heading stays within +-0.3 deg over
+// sigma = 1 px on the cloud scene (fig6_noise_cloud): the terminal heading stays within +-0.3 deg over
 // the last 20 s. No limit cycle: the frame-to-frame fluctuation of phi is positively correlated
 // (a first-order loop filtering the measurement noise: 0.56 measured), where a limit cycle at the
 // camera rate alternates (lag-1 autocorrelation -0.64 measured with the terminal layer sized on dt).
@@ -215,7 +215,7 @@ TEST(SmoothEstimated, Fig2PosesSettleInTheRoomWithoutALimitCycle) {
 TEST(SmoothEstimated, NoisyTerminalHeadingStaysWithinAThirdOfADegreeWithoutALimitCycle) {
   std::vector<std::future<Outcome>> runs;
   for (const char* switching : {"saturation", "sign"}) {
-    const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/fig6_noise.yaml"),
+    const sim::Scenario sc = io::loadScenario(sourcePath("config/scenarios/fig6_noise_cloud.yaml"),
                                               {std::string("controller.switching=") + switching});
     runs.push_back(std::async(std::launch::async, [sc] {
       const episervo::vision::Scene scene = io::loadScene(sc.scene);
@@ -228,8 +228,9 @@ TEST(SmoothEstimated, NoisyTerminalHeadingStaysWithinAThirdOfADegreeWithoutALimi
   const double ac_smooth = lag1Autocorrelation(smooth.late_frame_phi), ac_sign = lag1Autocorrelation(sign.late_frame_phi);
   EXPECT_GT(ac_smooth, 0.0);
   EXPECT_GT(ac_sign, 0.0);
-  std::printf("fig6_noise, last 20 s: saturation max |phi| %.3f deg, lag-1 autocorrelation %.2f; sign %.3f deg, %.2f\n",
-              smooth.late_max_phi / kDeg, ac_smooth, sign.late_max_phi / kDeg, ac_sign);
+  std::printf(
+      "fig6_noise_cloud, last 20 s: saturation max |phi| %.3f deg, lag-1 autocorrelation %.2f; sign %.3f deg, %.2f\n",
+      smooth.late_max_phi / kDeg, ac_smooth, sign.late_max_phi / kDeg, ac_sign);
 }
 
 // A 15 s hold during the final approach (frozen analytic frames, refused: zero command from

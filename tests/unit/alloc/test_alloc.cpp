@@ -457,8 +457,8 @@ TEST(Allocations, RunAllocationsDoNotGrowWithTheDuration) {
 // nothing: the projection (R p + t, no vpPoint), the matching, the noise, the estimator (fm_8point and
 // the fast decisions) and the sensor's buffers all reuse storage sized for the scene. Three shipped
 // cases: fig2_a on the room (66 landmarks seen) with sigma = 1 px, 120 s (3601 frames, ending on
-// degenerate frames and `stop`); fig6_noise (the cloud, ~120 points, its rotation-only frames); and
-// depth_correction_noise (the third view: a second estimate per frame). On failure the allocation
+// degenerate frames and `stop`); fig6_noise_cloud (the cloud, ~120 points, its rotation-only frames); and
+// depth_correction_noise_cloud (the third view: a second estimate per frame). On failure the allocation
 // sites are printed (innermost episervo-side caller, with an example stack).
 struct EstimatedCase {
   const char* scenario;
@@ -497,17 +497,18 @@ TEST_P(EstimatedRun, AllocatesNothingAfterTheFirstFrame) {
                                 << censusText(frames) << firstAllocationStack();
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ShippedScenarios, EstimatedRun,
-    ::testing::Values(EstimatedCase{"fig2_a.yaml",
-                                    {"epipoles.source=estimated",
-                                     "scene=" + std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml",
-                                     "camera.noise_px=1"}},
-                      EstimatedCase{"fig6_noise.yaml", {}}, EstimatedCase{"depth_correction_noise.yaml", {}}),
-    [](const ::testing::TestParamInfo<EstimatedCase>& info) {
-      const std::string file = info.param.scenario;
-      return file.substr(0, file.find('.'));
-    });
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, EstimatedRun,
+                         ::testing::Values(EstimatedCase{"fig2_a.yaml",
+                                                         {"epipoles.source=estimated",
+                                                          "scene=" + std::string(EPISERVO_SOURCE_DIR) +
+                                                              "/scenes/default.yaml",
+                                                          "camera.noise_px=1"}},
+                                           EstimatedCase{"fig6_noise_cloud.yaml", {}},
+                                           EstimatedCase{"depth_correction_noise_cloud.yaml", {}}),
+                         [](const ::testing::TestParamInfo<EstimatedCase>& info) {
+                           const std::string file = info.param.scenario;
+                           return file.substr(0, file.find('.'));
+                         });
 
 }  // namespace
 

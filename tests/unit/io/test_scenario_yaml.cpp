@@ -386,9 +386,9 @@ TEST(ResolvedYaml, HasEveryKeyWithAComment) {
 
 TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
-  // name, scene + robot 6 + camera 6 + epipoles 15 + controller 41 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
+  // name, scene + robot 6 + camera 6 + epipoles 16 + controller 41 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
   // output 5 + faults 11 + features 3
-  EXPECT_EQ(docs.size(), 97u);
+  EXPECT_EQ(docs.size(), 98u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

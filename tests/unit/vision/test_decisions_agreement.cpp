@@ -155,10 +155,13 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"fig2_a_room", "fig2_a.yaml", {"epipoles.source=estimated", kRoom}},
         Case{"fig2_c_room", "fig2_c.yaml", {"epipoles.source=estimated", kRoom}},
         Case{"fig2_a_room_sigma1", "fig2_a.yaml", {"epipoles.source=estimated", kRoom, "camera.noise_px=1"}},
-        Case{"fig6_noise_cloud", "fig6_noise.yaml", {}},
-        Case{"depth_correction_noise_cloud", "depth_correction_noise.yaml", {}},
+        Case{"fig6_noise_cloud", "fig6_noise_cloud.yaml", {}},
+        Case{"depth_correction_noise_cloud", "depth_correction_noise_cloud.yaml", {}},
         // A robust method with the re-classification of all points (its cheirality masks).
-        Case{"outliers_demo_refit", "outliers_demo.yaml", {"epipoles.refit_threshold_px=1.5", "sim.duration_s=60"}, 6},
+        Case{"outliers_demo_refit",
+             "outliers_demo_cloud.yaml",
+             {"epipoles.refit_threshold_px=1.5", "sim.duration_s=60"},
+             6},
         Case{"faults_demo", "faults_demo.yaml", {}, 6}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
