@@ -37,7 +37,7 @@ sim:
   duration_s: 140.0
   seed: 1
   # Issue 15's bounds for noisy images: |x| <= 3 cm (the analytic 1 cm is below what sigma = 0.5 px
-  # leaves: 1.9 cm at seed 4), and passing the target by up to 3 cm (step 2 measures z to about 1 cm).
+  # leaves: 1.28 cm at seed 4), and passing the target by up to 3 cm (step 2 measures z to about 1 cm).
   converged_x_m: 0.03
   passed_target_m: 0.03
 output:

@@ -4,9 +4,11 @@
 # The starts are those of the lead's baseline sweep (same box, seed 7): on main (fm_8point, no
 # hand-over, no depth correction) 2/100 reached |x| <= 3 cm, |phi| <= 0.5 deg (71/100 noise-free).
 #   episervo sweep config/sweeps/room_handover_s1.yaml -j 2      # -> out/room_handover_s1/
-# Step 2 runs on the resected pose (depth and lateral aim, controller.depth_lateral_distance_m).
-# Measured 2026-12-15: 82/100 within the bounds, 81 of the 89 starts that see >= 20 landmarks at t = 0
-# (main a5f1f06 before it: 68/100, 67/89). Results and the misses' causes: README, "Noise on the room".
+# Step 2 runs on the resected pose (depth and lateral aim, controller.depth_lateral_distance_m); the
+# hand-over's scene grows on the way in (epipoles.resection_growth_views, 8 by default).
+# Measured 2026-12-24: 92/100 within the bounds, all 89 starts that see >= 20 landmarks at t = 0
+# (with epipoles.resection_growth_views = 0: 82/100, 81/89; main a5f1f06 before step 2 on the resected
+# pose: 68/100, 67/89). Results and the misses' causes: README, "Noise on the room".
 name: room_handover_s1
 base: ../scenarios/analytic.yaml
 trials: 100

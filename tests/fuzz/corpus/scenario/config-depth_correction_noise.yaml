@@ -1,6 +1,7 @@
-# Issue 8: depth correction on estimated epipoles. Fig. 6's start (-7, -20, -12 deg) and noise
-# (sigma = 1 px, scenes/cloud.yaml); the pair (initial, current) is estimated like (current, target).
-# T = 60 s (shorter than Fig. 6's 120 s, to keep the 10-seed test short); step 2 follows.
+# Depth correction (step 2) under image noise, on the room (scenes/default.yaml): Fig. 6's start
+# (-7, -20, -12 deg), sigma = 1 px on both images, 30 Hz camera, the planar-motion estimator and the
+# near-goal hand-over to the resected camera, step 2 on the resected pose after T = 60 s (shorter than
+# Fig. 6's 120 s). The cloud scene version (fm_8point, step 2 on the third view): depth_correction_noise_cloud.yaml.
 name: depth_correction_noise
 scene: scene.yaml
 robot:
@@ -15,7 +16,8 @@ camera:
   rate_hz: 30
 epipoles:
   source: estimated
-  estimator: fm_8point
+  estimator: planar
+  handover: resection
 controller:
   focal_mm: 6.0
   d_m: 12.0
@@ -23,8 +25,8 @@ controller:
   depth_correction: true
 sim:
   dt_s: 0.01
-  duration_s: 75.0
+  duration_s: 90.0
   seed: 1
-  # The issue's bounds for noisy images: |x| <= 5 cm, |phi| <= 1 deg (and |z| <= 20 cm).
-  converged_x_m: 0.05
-  converged_phi_deg: 1.0
+  converged_x_m: 0.03
+  converged_z_m: 0.15
+  passed_target_m: 0.03

@@ -1,21 +1,26 @@
-# Outliers: 20 % of the correspondences replaced by random image points every frame,
-# sigma = 0.5 px, a robust estimator (MAGSAC++), start (7, -18, 9 deg) of Fig. 2, a cloud of 160 points.
+# Outliers on the room (scenes/default.yaml): 20 % of the correspondences replaced by random image
+# points every frame, sigma = 1 px, the robust planar-motion estimator (planar_ransac, 3 px = 3 sigma),
+# the near-goal hand-over to the resected camera, depth correction after T = 100 s, start (7, -18, 9 deg)
+# of Fig. 2. The cloud scene version (MAGSAC++, sigma = 0.5 px): outliers_demo_cloud.yaml.
 name: outliers_demo
 scene: scene.yaml
 robot:
   initial_pose: [7, -18, 9]   # [x_m, z_m, phi_deg]
 camera:
-  noise_px: 0.5
+  noise_px: 1.0
   outlier_ratio: 0.2
   rate_hz: 30
 epipoles:
   source: estimated
-  estimator: usac_magsac
-  ransac_threshold_px: 1.5
+  estimator: planar_ransac
+  ransac_threshold_px: 3.0
+  handover: resection
+controller:
+  depth_correction: true
 sim:
   dt_s: 0.01
-  duration_s: 120.0
+  duration_s: 140.0
   seed: 7
-  # The Vision issue's bounds for noisy images: |x| <= 3 cm, |phi| <= 1 deg (depth is not controlled).
   converged_x_m: 0.03
-  converged_phi_deg: 1.0
+  converged_z_m: 0.15
+  passed_target_m: 0.03
