@@ -181,6 +181,30 @@ TEST(DepthEstimated, NoiseOnePixelOverTenSeeds) {
               worst_x, worst_phi / kDeg);
 }
 
+namespace {
+
+/// A start of the room sweep on the default scenario's pipeline with the sweep's settings (planar, hand-over,
+/// sigma = 1 px, step 2, 140 s, seed 7), and the depth-corrected bounds (|x| <= 3 cm, |phi| <= 0.5 deg,
+/// |z| <= 15 cm, step 2 started).
+Outcome runRoomStartWithinBounds(const std::string& pose) {
+  const std::string path = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/default.yaml";
+  const std::string scene_path = std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml";
+  const sim::Scenario sc =
+      io::loadScenario(path, {"scene=" + scene_path, "epipoles.source=estimated", "epipoles.estimator=planar",
+                              "epipoles.handover=resection", "camera.noise_px=1", "controller.depth_correction=true",
+                              "sim.duration_s=140", "sim.seed=7", "robot.initial_pose=" + pose});
+  const episervo::vision::Scene scene = io::loadScene(sc.scene);
+  Outcome o = runScenario(sc, &scene);
+  expectWithinLimits(o, sc, pose);
+  EXPECT_STREQ(o.summary.depth_correction, "started") << pose;
+  EXPECT_LE(std::fabs(o.summary.final_pose.z), 0.15) << pose;
+  EXPECT_LE(std::fabs(o.summary.final_pose.x), 0.03) << pose;
+  EXPECT_LE(std::fabs(o.summary.final_pose.phi), 0.5 * kDeg) << pose;
+  return o;
+}
+
+}  // namespace
+
 // Step 2 on the resected pose (epipoles.handover: resection), the room at sigma = 1 px and 30 Hz: two starts of the
 // room sweep (config/sweeps/room_handover_s1.yaml, trials 66 and 25, rounded, seed 7). (0.6, -21.3, -8.6 deg) is
 // within depth_min_bearing of the target's axis: with the third view the sweep's trial stayed `depth_unobservable`,
@@ -188,24 +212,19 @@ TEST(DepthEstimated, NoiseOnePixelOverTenSeeds) {
 // stopped 19 cm short. On the resected pose both must meet the depth-corrected bounds (|x| <= 3 cm,
 // |phi| <= 0.5 deg, |z| <= 15 cm); measured: |z| <= 1.0 cm, |x| <= 1.6 cm, |phi| <= 0.03 deg.
 TEST(DepthEstimated, OnTheResectedPoseTheRoomStartsNearTheAxisConverge) {
-  const std::string path = std::string(EPISERVO_SOURCE_DIR) + "/config/scenarios/default.yaml";
-  const std::string scene_path = std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml";
-  auto job = [&](const std::string& pose) {
-    const sim::Scenario sc =
-        io::loadScenario(path, {"scene=" + scene_path, "epipoles.source=estimated", "epipoles.estimator=planar",
-                                "epipoles.handover=resection", "camera.noise_px=1", "controller.depth_correction=true",
-                                "sim.duration_s=140", "sim.seed=7", "robot.initial_pose=" + pose});
-    const episervo::vision::Scene scene = io::loadScene(sc.scene);
-    Outcome o = runScenario(sc, &scene);
-    expectWithinLimits(o, sc, pose);
-    return o;
-  };
-  auto a = std::async(std::launch::async, job, "[0.6, -21.3, -8.6]");
-  auto b = std::async(std::launch::async, job, "[-1.5, -13.9, -13.9]");
-  for (const Outcome& o : {a.get(), b.get()}) {
-    EXPECT_STREQ(o.summary.depth_correction, "started");
-    EXPECT_LE(std::fabs(o.summary.final_pose.z), 0.15);
-    EXPECT_LE(std::fabs(o.summary.final_pose.x), 0.03);
-    EXPECT_LE(std::fabs(o.summary.final_pose.phi), 0.5 * kDeg);
-  }
+  auto a = std::async(std::launch::async, runRoomStartWithinBounds, "[0.6, -21.3, -8.6]");
+  auto b = std::async(std::launch::async, runRoomStartWithinBounds, "[-1.5, -13.9, -13.9]");
+  a.get();
+  b.get();
+}
+
+// The hand-over's scene growth (epipoles.resection_growth_views, README "Near the goal"), two starts of the room
+// sweep (trials 35 and 47, rounded, seed 7) that missed without it: (3.7, -12.0, -23.8 deg), turned away from the
+// target, sees about 21 landmarks at t = 0 and ended 4.4 cm off laterally (the resection's error with few points); from
+// (4.7, -7.1, -17.3 deg) the FOV-aware turn left too few reconstructed points in view and the servo stopped 1.6 m
+// short (law `stop`). Measured with the growth: |x| = 0.75 and 0.64 cm, |z| = 0.6 and 2.2 cm.
+TEST(DepthEstimated, TheGrownSceneBringsTheTurnedAwayRoomStartsHome) {
+  auto a = std::async(std::launch::async, runRoomStartWithinBounds, "[3.7, -12.0, -23.8]");
+  auto b = std::async(std::launch::async, runRoomStartWithinBounds, "[4.7, -7.1, -17.3]");
+  for (const Outcome& o : {a.get(), b.get()}) EXPECT_STREQ(o.summary.outcome, "converged");
 }
