@@ -186,7 +186,7 @@ void EpipoleSensor::applyHandover(const vision::EstimatorStats& st, control::Epi
   if (first_frame_) {
     // The pair (initial, target): this frame's points are the initial image. Its epipoles become C0's,
     // so that step 1's references and step 2's e_cx(0), e_tx(0) agree with every resected measurement.
-    if (!handover_->initialize(matches_).accepted()) return;
+    if (!handover_->initialize(matches_, target_.size()).accepted()) return;
     handover_->fill(m);
     handover_->fillPosition(m);
     m.initial.valid = false;  // zero baseline to the initial image at this frame

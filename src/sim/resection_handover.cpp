@@ -1,5 +1,6 @@
 #include "episervo/sim/resection_handover.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "episervo/geometry/epipoles.h"
@@ -24,10 +25,15 @@ ResectionHandover::ResectionHandover(const EpipolesConfig& config, const vision:
   growth_options_.threshold_px = config.resection_threshold_px;
 }
 
-const vision::ReconstructionStats& ResectionHandover::initialize(const vision::Correspondences& frame0) {
+const vision::ReconstructionStats& ResectionHandover::initialize(const vision::Correspondences& frame0,
+                                                                 std::size_t target_points) {
   reconstruction_stats_ = vision::reconstructPlanar(frame0, camera_, reconstruction_options_, scene_);
   ready_ = reconstruction_stats_.accepted();
-  growth_.reset(growth_options_);
+  const std::size_t capacity = std::max(target_points, frame0.size());
+  scene_.ids.reserve(capacity);
+  scene_.points.reserve(capacity);
+  resection_.reserve(capacity);
+  growth_.reset(growth_options_, capacity);
   pose_ = scene_.initial;
   record_ = HandoverRecord{};
   record_.pose = pose_;

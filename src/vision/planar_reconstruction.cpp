@@ -226,6 +226,13 @@ ReconstructionStats reconstructPlanar(const Correspondences &pair, const CameraM
   return st;
 }
 
+void PlanarResection::reserve(std::size_t points) {
+  points_.reserve(points);
+  pixels_.reserve(points);
+  inlier_.reserve(points);
+  norms_.reserve(points);
+}
+
 ResectionStats PlanarResection::resect(const Reconstruction &scene, const std::vector<int> &ids,
                                        const std::vector<Eigen::Vector2d> &pixels, const CameraModel &camera,
                                        const ResectionOptions &options, geometry::Pose2 &pose) {
@@ -453,10 +460,11 @@ void GrowthOptions::validate() const {
   if (!(threshold_px > 0.0) || !std::isfinite(threshold_px)) fail("GrowthOptions", "threshold_px", "must be > 0");
 }
 
-void ReconstructionGrowth::reset(const GrowthOptions &options) {
+void ReconstructionGrowth::reset(const GrowthOptions &options, std::size_t capacity) {
   options.validate();
   options_ = options;
   candidates_.clear();
+  candidates_.reserve(capacity);
   added_ = 0;
 }
 
@@ -479,7 +487,7 @@ std::size_t ReconstructionGrowth::observe(const geometry::Pose2 &pose, const Cor
     if (c == candidates_.size() || candidates_[c].id != id) {
       Candidate fresh;
       fresh.id = id;
-      candidates_.insert(candidates_.begin() + static_cast<std::ptrdiff_t>(c), fresh);  // first sighting only
+      candidates_.insert(candidates_.begin() + static_cast<std::ptrdiff_t>(c), fresh);  // within reset()'s capacity
     }
     Candidate &k = candidates_[c];
     if (k.done) continue;

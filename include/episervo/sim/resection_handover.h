@@ -40,8 +40,10 @@ public:
   ResectionHandover(const EpipolesConfig& config, const vision::CameraModel& believed, std::uint64_t seed,
                     bool third_view);
 
-  /// Frame 0: the reconstruction from \p frame0 (current = the initial image, target = the target image).
-  const vision::ReconstructionStats& initialize(const vision::Correspondences& frame0);
+  /// Frame 0: the reconstruction from \p frame0 (current = the initial image, target = the target image). \p
+  /// target_points: the target image's points, the most the scene can grow to (the buffers are sized for it: no
+  /// allocation in later frames).
+  const vision::ReconstructionStats& initialize(const vision::Correspondences& frame0, std::size_t target_points = 0);
   /// The reconstruction was accepted: the hand-over is available for this run.
   bool ready() const { return ready_; }
 

@@ -139,6 +139,9 @@ class PlanarResection {
   /// (reprojection error < threshold_px), re-classified, three times. If that
   /// is refused (a guess too far off), again from the linear planar resection
   /// (RANSAC over pairs of points: two points fix (x, z, phi) linearly).
+  /// No allocation once the buffers hold the matched points (reserve()), but in the linear fallback.
+  /// Sizes the work buffers for up to \p points matched points.
+  void reserve(std::size_t points);
   ResectionStats resect(const Reconstruction &scene, const std::vector<int> &ids,
                         const std::vector<Eigen::Vector2d> &pixels, const CameraModel &camera,
                         const ResectionOptions &options, geometry::Pose2 &pose);
@@ -177,12 +180,13 @@ struct GrowthOptions {
 /// view weighted as all the current views together, as in the two-view reconstruction where each image has one
 /// view) and added when it reprojects within the threshold in every view; otherwise the observation farthest from it
 /// is dropped (a random point of one frame) and collection goes on. The target pixels are the target image's (fixed).
-/// Candidates are kept in fixed-size slots: memory is allocated only when a landmark is first seen.
+/// Candidates are kept in fixed-size slots, reserved by reset(): no allocation afterwards.
 class ReconstructionGrowth {
  public:
   static constexpr int kMaxViews = 16;
-  /// Forgets every candidate; \p options are validated.
-  void reset(const GrowthOptions &options);
+  /// Forgets every candidate; \p options are validated. \p capacity: the landmarks that can become candidates (e.g.
+  /// the target image's points); with it no memory is allocated later.
+  void reset(const GrowthOptions &options, std::size_t capacity = 0);
   /// One frame: \p frame (ids increasing, current = this image, target = the target image), \p pose the camera's
   /// accepted resected pose [initial distances, rad], \p camera the believed intrinsics. Adds the landmarks that are
   /// ready to \p scene (ids kept increasing) and returns how many.

@@ -455,11 +455,13 @@ TEST(Allocations, RunAllocationsDoNotGrowWithTheDuration) {
 
 // Estimated epipoles: a whole run after its first frame (taken when the Simulation is built) allocates
 // nothing: the projection (R p + t, no vpPoint), the matching, the noise, the estimator (fm_8point and
-// the fast decisions) and the sensor's buffers all reuse storage sized for the scene. Three shipped
+// the fast decisions) and the sensor's buffers all reuse storage sized for the scene. Four shipped
 // cases: fig2_a on the room (66 landmarks seen) with sigma = 1 px, 120 s (3601 frames, ending on
-// degenerate frames and `stop`); fig6_noise_cloud (the cloud, ~120 points, its rotation-only frames); and
-// depth_correction_noise_cloud (the third view: a second estimate per frame). On failure the allocation
-// sites are printed (innermost episervo-side caller, with an example stack).
+// degenerate frames and `stop`); fig6_noise_cloud (the cloud, ~120 points, its rotation-only frames);
+// depth_correction_noise_cloud (the third view: a second estimate per frame); and fig6_noise (the room, the planar
+// estimator and the hand-over: a resection every frame and the scene growing, in buffers reserved for the target
+// image's points; before they were reserved, 25 allocations in 4201 frames). On failure the allocation sites are
+// printed (innermost episervo-side caller, with an example stack).
 struct EstimatedCase {
   const char* scenario;
   std::vector<std::string> overrides;
@@ -497,18 +499,18 @@ TEST_P(EstimatedRun, AllocatesNothingAfterTheFirstFrame) {
                                 << censusText(frames) << firstAllocationStack();
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenarios, EstimatedRun,
-                         ::testing::Values(EstimatedCase{"fig2_a.yaml",
-                                                         {"epipoles.source=estimated",
-                                                          "scene=" + std::string(EPISERVO_SOURCE_DIR) +
-                                                              "/scenes/default.yaml",
-                                                          "camera.noise_px=1"}},
-                                           EstimatedCase{"fig6_noise_cloud.yaml", {}},
-                                           EstimatedCase{"depth_correction_noise_cloud.yaml", {}}),
-                         [](const ::testing::TestParamInfo<EstimatedCase>& info) {
-                           const std::string file = info.param.scenario;
-                           return file.substr(0, file.find('.'));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    ShippedScenarios, EstimatedRun,
+    ::testing::Values(EstimatedCase{"fig2_a.yaml",
+                                    {"epipoles.source=estimated",
+                                     "scene=" + std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml",
+                                     "camera.noise_px=1"}},
+                      EstimatedCase{"fig6_noise_cloud.yaml", {}},
+                      EstimatedCase{"depth_correction_noise_cloud.yaml", {}}, EstimatedCase{"fig6_noise.yaml", {}}),
+    [](const ::testing::TestParamInfo<EstimatedCase>& info) {
+      const std::string file = info.param.scenario;
+      return file.substr(0, file.find('.'));
+    });
 
 }  // namespace
 
