@@ -115,7 +115,8 @@ void claimNoise(const Reproduction& r, Claims& claims) {
                                        "with fig6_noise.yaml's looser 3 cm (and 0.5°)"
                                      : "outside 1 cm and 0.5°, and outside fig6_noise.yaml's looser 3 cm and 0.5°";
   claims.add("Image noise: x and φ corrected, the depth not (Fig. 6)", true, strict,
-             "final x = " + signedFixed(f.x * 100.0, 2) + " cm, φ = " + signedFixed(phi, 3) + "°: " + bounds +
+             "final x = " + signedFixed(f.x * 100.0, 2) + " cm, φ = " + signedFixed(phi, 3) + "° (one seed, " +
+                 "sim.seed 1; the spread over seeds: README, Noise on the room): " + bounds +
                  "; depth z = " + signedFixed(f.z, 3) + " m, " +
                  (std::fabs(f.z) > 0.03 ? "not corrected, as the paper says (zero dynamics)."
                                         : "small here, although it is not controlled."));

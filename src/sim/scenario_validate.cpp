@@ -91,11 +91,10 @@ void EpipolesConfig::validate() const {
                       "expected a number in (0, 1], got " + show(handover_distance));
   common::requirePositive(resection_threshold_px, "EpipolesConfig::resection_threshold_px");
   common::requirePositive(resection_max_rms_px, "EpipolesConfig::resection_max_rms_px");
-  common::requireAtLeast(resection_growth_views, 0, "EpipolesConfig::resection_growth_views");
-  if (resection_growth_views > vision::ReconstructionGrowth::kMaxViews)
+  if (resection_growth_views < 0 || resection_growth_views > vision::ReconstructionGrowth::kMaxViews)
     throw ConfigError(&resection_growth_views, "EpipolesConfig::resection_growth_views",
-                      "expected at most " + std::to_string(vision::ReconstructionGrowth::kMaxViews) + ", got " +
-                          std::to_string(resection_growth_views));
+                      "expected an integer in [0, " + std::to_string(vision::ReconstructionGrowth::kMaxViews) +
+                          "], got " + std::to_string(resection_growth_views));
 }
 
 void ControllerConfig::validate() const {

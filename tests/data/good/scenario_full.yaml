@@ -30,6 +30,7 @@ epipoles:
   handover: resection
   handover_distance: 0.3
   resection_threshold_px: 5
+  resection_growth_views: 6
   resection_max_rms_px: 3.5
 controller:
   type: pbvs

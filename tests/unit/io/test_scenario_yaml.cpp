@@ -113,6 +113,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.epipoles.handover, b.epipoles.handover);
   EXPECT_EQ(a.epipoles.handover_distance, b.epipoles.handover_distance);
   EXPECT_EQ(a.epipoles.resection_threshold_px, b.epipoles.resection_threshold_px);
+  EXPECT_EQ(a.epipoles.resection_growth_views, b.epipoles.resection_growth_views);
   EXPECT_EQ(a.epipoles.resection_max_rms_px, b.epipoles.resection_max_rms_px);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
   EXPECT_EQ(a.sim.converged_phi_deg, b.sim.converged_phi_deg);
