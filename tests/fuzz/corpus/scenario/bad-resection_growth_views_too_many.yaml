@@ -1,0 +1,3 @@
+# more views than the growth's fixed slots hold
+epipoles:
+  resection_growth_views: 17
