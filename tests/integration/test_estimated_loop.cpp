@@ -129,6 +129,35 @@ TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
                     "sigma = 1 px + 20 % outliers, USAC_ACCURATE + refit");
 }
 
+// The shipped noise scenarios on the room (planar estimators, the hand-over with its scene growth; README, "Noise on
+// the room"), seeds 1-10: every run within its file's bounds (3 cm, 0.5 deg, and for the two with step 2 |z| <= 15 cm
+// and at most 3 cm past the target), the commands finite and within the limits, no refused frame acted on. Measured
+// worst |x|: fig6_noise 2.74 cm, depth_correction_noise 1.61 cm, outliers_demo 2.41 cm.
+class RoomNoiseScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RoomNoiseScenario, EverySeedWithinTheFilesBounds) {
+  const sim::Scenario sc = io::loadScenario(scenarioPath(GetParam()), {});
+  ASSERT_NE(sc.scene.find("scenes/default.yaml"), std::string::npos) << "the room";
+  ASSERT_EQ(sc.epipoles.handover, sim::EpipolesConfig::Handover::Resection);
+  double worst_x = 0.0;
+  int seed = 0;
+  for (const Outcome& o : runSeeds(GetParam(), {})) {
+    ++seed;
+    EXPECT_TRUE(o.summary.converged) << GetParam() << " seed " << seed << ": x " << o.summary.final_pose.x << " m, phi "
+                                     << o.summary.final_pose.phi / kDeg << " deg, " << o.summary.outcome;
+    if (sc.controller.smc.depth_correction) EXPECT_STREQ(o.summary.outcome, "converged") << "seed " << seed;
+    EXPECT_FALSE(o.nonfinite) << seed;
+    EXPECT_LE(o.max_v, sc.robot.limits.max_v + 1e-12) << seed;
+    EXPECT_LE(o.max_w, sc.robot.limits.max_w + 1e-12) << seed;
+    EXPECT_EQ(o.refused_but_moving, 0) << seed;
+    worst_x = std::max(worst_x, std::fabs(o.summary.final_pose.x));
+  }
+  std::printf("%s, seeds 1-10: worst |x| %.2f cm\n", GetParam(), 100.0 * worst_x);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, RoomNoiseScenario,
+                         ::testing::Values("fig6_noise", "depth_correction_noise", "outliers_demo"));
+
 TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {
   // FM_8POINT on 20 % outliers fits the garbage: inlier RMS Sampson distance of tens of px,
   // refused by the residual gate (epipoles.max_sampson_rms_px, 8 px; sigma = 1 px gives < 2 px).
