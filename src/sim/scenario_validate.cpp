@@ -11,6 +11,7 @@
 
 #include "episervo/sim/controllers.h"
 #include "episervo/sim/scenario.h"
+#include "episervo/vision/planar_reconstruction.h"
 
 namespace episervo {
 namespace sim {
@@ -91,6 +92,10 @@ void EpipolesConfig::validate() const {
   common::requirePositive(resection_threshold_px, "EpipolesConfig::resection_threshold_px");
   common::requirePositive(resection_max_rms_px, "EpipolesConfig::resection_max_rms_px");
   common::requireNonNegative(filter_tau_s, "EpipolesConfig::filter_tau_s");
+  if (resection_growth_views < 0 || resection_growth_views > vision::ReconstructionGrowth::kMaxViews)
+    throw ConfigError(&resection_growth_views, "EpipolesConfig::resection_growth_views",
+                      "expected an integer in [0, " + std::to_string(vision::ReconstructionGrowth::kMaxViews) +
+                          "], got " + std::to_string(resection_growth_views));
 }
 
 void ControllerConfig::validate() const {

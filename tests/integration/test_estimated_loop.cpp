@@ -114,8 +114,9 @@ TEST_P(EstimatedFig2Planar, NoiseFreeConvergesWithin2cmAnd1Degree) { expectNoise
 INSTANTIATE_TEST_SUITE_P(Estimators, EstimatedFig2Planar, ::testing::Values("planar", "planar_ransac"));
 
 TEST(EstimatedNoise, PaperNoiseExperimentOver10Seeds) {
-  // (-7, -20, -12 deg), sigma = 1 px on both images, T = 120 s, FM_8POINT (config/scenarios/fig6_noise.yaml).
-  expectNoiseBounds(runSeeds("fig6_noise", {}), "sigma = 1 px");
+  // (-7, -20, -12 deg), sigma = 1 px on both images, T = 120 s, FM_8POINT, the cloud scene
+  // (config/scenarios/fig6_noise_cloud.yaml).
+  expectNoiseBounds(runSeeds("fig6_noise_cloud", {}), "sigma = 1 px");
 }
 
 TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
@@ -123,17 +124,46 @@ TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
   // re-fitted F within 3 px Sampson distance (3 sigma), those behind a camera dropped
   // (epipoles.refit_threshold_px). The issue's bounds. Measured: median |x| 1.65 cm, worst 3.45 cm,
   // worst |phi| 0.64 deg (OpenCV's mask alone: 3.7 cm, 4.8 cm, 0.99 deg).
-  expectNoiseBounds(runSeeds("fig6_noise", {"camera.outlier_ratio=0.2", "epipoles.estimator=usac_accurate",
-                                            "epipoles.ransac_threshold_px=2", "epipoles.refit_threshold_px=3"}),
+  expectNoiseBounds(runSeeds("fig6_noise_cloud", {"camera.outlier_ratio=0.2", "epipoles.estimator=usac_accurate",
+                                                  "epipoles.ransac_threshold_px=2", "epipoles.refit_threshold_px=3"}),
                     "sigma = 1 px + 20 % outliers, USAC_ACCURATE + refit");
 }
+
+// The shipped noise scenarios on the room (planar estimators, the hand-over with its scene growth; README, "Noise on
+// the room"), seeds 1-10: every run within its file's bounds (3 cm, 0.5 deg, and for the two with step 2 |z| <= 15 cm
+// and at most 3 cm past the target), the commands finite and within the limits, no refused frame acted on. Measured
+// worst |x|: fig6_noise 2.74 cm, depth_correction_noise 1.61 cm, outliers_demo 2.41 cm.
+class RoomNoiseScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RoomNoiseScenario, EverySeedWithinTheFilesBounds) {
+  const sim::Scenario sc = io::loadScenario(scenarioPath(GetParam()), {});
+  ASSERT_NE(sc.scene.find("scenes/default.yaml"), std::string::npos) << "the room";
+  ASSERT_EQ(sc.epipoles.handover, sim::EpipolesConfig::Handover::Resection);
+  double worst_x = 0.0;
+  int seed = 0;
+  for (const Outcome& o : runSeeds(GetParam(), {})) {
+    ++seed;
+    EXPECT_TRUE(o.summary.converged) << GetParam() << " seed " << seed << ": x " << o.summary.final_pose.x << " m, phi "
+                                     << o.summary.final_pose.phi / kDeg << " deg, " << o.summary.outcome;
+    if (sc.controller.smc.depth_correction) EXPECT_STREQ(o.summary.outcome, "converged") << "seed " << seed;
+    EXPECT_FALSE(o.nonfinite) << seed;
+    EXPECT_LE(o.max_v, sc.robot.limits.max_v + 1e-12) << seed;
+    EXPECT_LE(o.max_w, sc.robot.limits.max_w + 1e-12) << seed;
+    EXPECT_EQ(o.refused_but_moving, 0) << seed;
+    worst_x = std::max(worst_x, std::fabs(o.summary.final_pose.x));
+  }
+  std::printf("%s, seeds 1-10: worst |x| %.2f cm\n", GetParam(), 100.0 * worst_x);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, RoomNoiseScenario,
+                         ::testing::Values("fig6_noise", "depth_correction_noise", "outliers_demo"));
 
 TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {
   // FM_8POINT on 20 % outliers fits the garbage: inlier RMS Sampson distance of tens of px,
   // refused by the residual gate (epipoles.max_sampson_rms_px, 8 px; sigma = 1 px gives < 2 px).
   // (a) From the start: the first estimate is refused, so the scenario is refused (exit 2 in the CLI).
   {
-    const sim::Scenario sc = io::loadScenario(scenarioPath("fig6_noise"), {"camera.outlier_ratio=0.2"});
+    const sim::Scenario sc = io::loadScenario(scenarioPath("fig6_noise_cloud"), {"camera.outlier_ratio=0.2"});
     const episervo::vision::Scene scene = io::loadScene(sc.scene);
     try {
       sim::Simulation s(sc, &scene);
@@ -145,8 +175,8 @@ TEST(EstimatedSafety, OutliersWithoutARobustEstimatorAreRefusedNotActedOn) {
   }
   // (b) A 2 s burst in the run (200 rows at dt = 10 ms): every burst frame refused, zero command
   // while refused, and the servo resumes after it (the gate does not count as degenerate: no stop).
-  const Outcome o = run("fig6_noise", {"sim.duration_s=20", "faults.outlier_burst_start_s=5",
-                                       "faults.outlier_burst_duration_s=2", "faults.outlier_burst_ratio=0.2"});
+  const Outcome o = run("fig6_noise_cloud", {"sim.duration_s=20", "faults.outlier_burst_start_s=5",
+                                             "faults.outlier_burst_duration_s=2", "faults.outlier_burst_ratio=0.2"});
   expectSafe(o, "fm_8point with an outlier burst");
   EXPECT_GE(o.refused_rows, 195) << "the burst's frames must be refused";
   EXPECT_LE(o.refused_rows, 260) << "and little else";
