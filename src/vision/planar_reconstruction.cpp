@@ -152,7 +152,11 @@ ReconstructionStats reconstructPlanar(const Correspondences &pair, const CameraM
   PlanarRansacOptions ro;
   ro.threshold_px = options.threshold_px;
   ro.max_iterations = options.ransac_iterations;
-  ro.min_iterations = std::min(10, options.ransac_iterations);
+  // Once per run, so every sample is drawn: the adaptive stop assumes one structure, and far from the target
+  // (features mostly on the far walls) a wrong model can fit nearly as many pairs as the true one; its
+  // samples, met first, stopped the search after 10 (ORB at (7, -18, 9): 58 against 63 inliers, C0 on
+  // the wrong side of the target's axis; README, Pixels in the loop).
+  ro.min_iterations = options.ransac_iterations;
   ro.cheirality = K;
   ro.seed = options.seed;
   PlanarWorkspace ws;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "episervo/app/feature_camera.h"
@@ -12,6 +13,7 @@
 #include "episervo/sim/scenario.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
+#include "episervo/vision/planar_reconstruction.h"
 
 namespace {
 
@@ -141,6 +143,37 @@ TEST(RenderedPairs, AkazeMatchesNearTheTarget) {
   EXPECT_GE(r.true_share, 0.95);
   EXPECT_LE(r.ecx_error_deg, 0.5);
   EXPECT_LE(r.etx_error_deg, 0.5);
+}
+
+// The hand-over's reconstruction of the pair (initial, target) sets C0, and with it the references (18) of the
+// whole run. Far from the target ORB's matches lie mostly on the far walls, and a wrong planar F fits nearly as
+// many of them as the true one: at (7, -18, 9) 58 against 63 inliers (threshold 3 px), C0 at (-0.07, -1.0)
+// instead of (0.36, -0.93), e_tx of the wrong sign, and the servo drove the robot 28 m backwards. The adaptive
+// stop (10 samples at w = 0.76) ended the search on the wrong model for seed 1; all samples are drawn now. Bound:
+// C0's bearing atan(x / -z) within 3 deg and its heading within 2 deg for every seed (ORB's epipoles are 1-2 deg
+// off at 18-19 m, README Pixels in the loop; measured 1.8 and 0.9 deg at (7, -18, 9), 0.2 and 0.1 at (-4, -14, 0)).
+TEST(RenderedPairs, TheReconstructionFindsTheInitialCameraFarFromTheTarget) {
+  const es::vision::Scene scene = es::io::loadScene(kSource + "/scenes/room_textured.yaml");
+  const es::sim::Scenario sc = imagesScenario();
+  auto camera = es::app::makeRenderedFeatureCamera(sc, scene);
+  const es::vision::CameraModel K(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0],
+                                  sc.camera.image_size_px[1]);
+  for (const es::geometry::Pose2& p : {es::geometry::Pose2{7, -18, 9 * kDeg}, es::geometry::Pose2{-4, -14, 0}}) {
+    es::vision::Correspondences m;
+    es::sim::FeatureFrameStats stats;
+    camera->match(p, m, stats);
+    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+      SCOPED_TRACE(testing::Message() << "pose (" << p.x << ", " << p.z << ", " << p.phi / kDeg << "), seed " << seed);
+      es::vision::ReconstructionOptions o;  // as the hand-over sets them (sim/resection_handover.cpp)
+      o.threshold_px = 0.75 * sc.epipoles.resection_threshold_px;
+      o.min_points = sc.epipoles.estimator.min_points;
+      o.seed = seed;
+      es::vision::Reconstruction r;
+      ASSERT_TRUE(es::vision::reconstructPlanar(m, K, o, r).accepted());
+      EXPECT_NEAR(std::atan2(r.initial.x, -r.initial.z), std::atan2(p.x, -p.z), 3 * kDeg);
+      EXPECT_NEAR(r.initial.phi, p.phi, 2 * kDeg);
+    }
+  }
 }
 
 // The default room's checkers and stripes repeat every cell: a descriptor matches many cells about equally

@@ -48,8 +48,8 @@ struct ReconstructionOptions {
   /// of the pixel noise; > 0.
   double threshold_px = 3.0;
   int min_points = 8;            ///< refuse with fewer inliers (values below 8 act as 8)
-  int ransac_iterations = 1000;  ///< cap on the 3-point samples of the planar F
-                                 ///< (adaptive stopping), > 0
+  int ransac_iterations = 1000;  ///< 3-point samples of the planar F, all drawn (no adaptive stop: two
+                                 ///< models can compete far from the target), > 0
   /// A point whose two rays make a smaller angle [rad] is not kept in the scene
   /// (its depth would be noise), >= 0.
   double min_triangulation_angle_rad = 0.01;
