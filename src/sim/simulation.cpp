@@ -91,9 +91,12 @@ bool Simulation::measure(long k) {
   source_->measure(pose_, measurement_, estimate_, faults_.get());
   // Degenerate and nothing else: a model that does not fit its own points (outliers) says
   // nothing about the parallax, and a rotation-only frame measured the heading.
-  // A frame the hand-over measured from the resected pose is not refused.
+  // A frame the hand-over measured from the resected pose is not refused, nor one the last accepted resection
+  // places far from the target: there a degenerate estimate is weak geometry, not the goal, and the task holds.
+  const ResectionHandover* handover = source_->handover();
   const bool refused_degenerate = (estimate_.flags & kFlagDegenerate) &&
-                                  !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual | kFlagResection));
+                                  !(estimate_.flags & (kFlagRotationOnly | kFlagHighResidual | kFlagResection)) &&
+                                  !(handover && handover->farFromTarget());
   // A frozen image carries no new information: it neither counts nor breaks a degenerate run.
   if (!(estimate_.flags & kFlagFrozenImage)) degenerate_frames_ = refused_degenerate ? degenerate_frames_ + 1 : 0;
   // One component NaN, the valid flag untouched: the controller itself must refuse to act on it.

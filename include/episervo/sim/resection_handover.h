@@ -22,6 +22,7 @@
 /// reconstructed C0 (the references (18) and step 2's e_cx(0), e_tx(0) are then consistent with every later resected
 /// measurement: at the resected goal e_i = e_cx(0) exactly).
 
+#include <cmath>
 #include <cstdint>
 
 #include "episervo/control/epipolar_smc_task.h"
@@ -44,6 +45,10 @@ public:
   const vision::ReconstructionStats& initialize(const vision::Correspondences& frame0);
   /// The reconstruction was accepted: the hand-over is available for this run.
   bool ready() const { return ready_; }
+  /// The last accepted resected pose (or C0) is farther from the target than `epipoles.handover_distance` x d0.
+  /// A degenerate epipolar frame there is weak geometry (few matches, most on one plane), not the goal: it does
+  /// not count towards the stop (sim/simulation.h).
+  bool farFromTarget() const { return ready_ && std::hypot(pose_.x, pose_.z) > handover_distance_; }
 
   /// A later frame: resects the current camera from \p frame's current points (warm start: the last accepted pose),
   /// applies the switching condition, and returns whether this frame's measurement must come from the resection. \p

@@ -59,6 +59,51 @@ class ScriptedCamera final : public sim::FeatureCamera {
   long frame_ = 0;
 };
 
+/// Matches of a camera that, from `from_s` to `until_s`, sees only the floor's landmarks (the floor points and the
+/// boxes' bottom corners, all on the plane y = 0.5 m: the epipolar estimate is degenerate, a plane-induced
+/// homography that is no rotation), their ids those of the first target features, in order (so the resection
+/// against the reconstructed points is refused). Otherwise all the landmarks seen, as ScriptedCamera.
+class PlanarSpellCamera final : public sim::FeatureCamera {
+ public:
+  PlanarSpellCamera(const sim::Scenario& sc, const vision::Scene& scene, double from_s, double until_s)
+      : scene_(scene),
+        camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+        from_frame_(static_cast<long>(std::ceil(from_s * sc.camera.rate_hz))),
+        until_frame_(static_cast<long>(std::ceil(until_s * sc.camera.rate_hz))) {
+    vision::projectLandmarks(scene_, geo::Pose2{}, camera_, target_);
+  }
+  const std::vector<Eigen::Vector2d>& targetFeatures() const override { return target_.pixels; }
+  void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
+    vision::projectLandmarks(scene_, pose, camera_, current_);
+    vision::matchCorrespondences(current_, target_, out);
+    const bool spell = frame_ >= from_frame_ && frame_ < until_frame_;
+    ++frame_;
+    vision::Correspondences kept;
+    int wrong_id = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const int index =
+          static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), out.ids[i]) - target_.ids.begin());
+      const bool floor = scene_.landmarks[static_cast<std::size_t>(out.ids[i])].position[1] > 0.49;
+      if (spell && !floor) continue;
+      kept.ids.push_back(spell ? wrong_id++ : index);
+      kept.current.push_back(out.current[i]);
+      kept.target.push_back(out.target[i]);
+      kept.is_outlier.push_back(0);
+    }
+    out = kept;
+    stats.features = static_cast<int>(current_.size());
+    stats.matches = static_cast<int>(out.size());
+  }
+  double now() const override { return 0.0; }
+
+ private:
+  const vision::Scene& scene_;
+  vision::CameraModel camera_;
+  vision::ImagePoints target_, current_;
+  long from_frame_, until_frame_;
+  long frame_ = 0;
+};
+
 sim::Scenario imagesScenario() {
   sim::Scenario sc;
   sc.epipoles.source = sim::EpipolesConfig::Source::Images;
@@ -94,7 +139,9 @@ TEST(ImagesSource, ActsOnTheCamerasMatchesAndHoldsWhenTooFewSurvive) {
       EXPECT_TRUE(r.measurement_valid) << r.t;
       EXPECT_GE(r.estimate.matches, 8) << r.t;
       acted += (r.commanded.v != 0.0 || r.commanded.w != 0.0) ? 1 : 0;
-      if (r.estimate.frame) EXPECT_DOUBLE_EQ(r.estimate.true_inlier_share, 1.0) << r.t;  // no false match given
+      if (r.estimate.frame) {
+        EXPECT_DOUBLE_EQ(r.estimate.true_inlier_share, 1.0) << r.t;  // no false match given
+      }
     } else if (r.t >= 2.0 + 1.0 / sc.camera.rate_hz + sc.sim.dt_s) {
       // After the first frame with 6 matches: refused (too few points), the task holds, zero command.
       ++rows_after_loss;
@@ -110,6 +157,49 @@ TEST(ImagesSource, ActsOnTheCamerasMatchesAndHoldsWhenTooFewSurvive) {
   EXPECT_GT(acted, 100);
   EXPECT_GT(rows_after_loss, 150);
   EXPECT_EQ(held_after_loss, rows_after_loss);
+}
+
+// Degenerate frames far from the target are weak geometry (here: only the floor's points in view), not the goal.
+// Without the hand-over nothing tells them apart: three in a row end the servo (law stop, for good). With it, the
+// last accepted resection places the robot at about one initial distance: the frames are held (zero command) and
+// the servo resumes when the scene is back (README, Limits and failure behaviour).
+TEST(ImagesSource, DegenerateFramesFarFromTheTargetHoldWithTheHandover) {
+  const vision::Scene scene = room();
+  const sim::FeatureCameraFactory cameras = [](const sim::Scenario& s, const vision::Scene& sc_scene) {
+    return std::make_unique<PlanarSpellCamera>(s, sc_scene, 1.0, 2.0);
+  };
+  for (const bool handover : {false, true}) {
+    SCOPED_TRACE(handover ? "hand-over" : "no hand-over");
+    sim::Scenario sc = imagesScenario();
+    if (handover) sc.epipoles.handover = sim::EpipolesConfig::Handover::Resection;
+    sim::Simulation simulation(sc, &scene, cameras);
+    int degenerate = 0, stopped = 0, held_in_spell = 0, rows_in_spell = 0, acted_after = 0;
+    simulation.run([&](const sim::StepRecord& r) {
+      const bool in_spell = r.t >= 1.0 + 1.0 / sc.camera.rate_hz && r.t < 2.0;
+      if (r.estimate.frame && in_spell) {
+        EXPECT_GE(r.estimate.matches, 8) << r.t;
+        degenerate += std::string(r.estimate.refusal) == "degenerate" ? 1 : 0;
+      }
+      stopped += r.law == episervo::control::Law::Stop ? 1 : 0;
+      if (in_spell) {
+        ++rows_in_spell;
+        held_in_spell += r.law == episervo::control::Law::Hold || r.law == episervo::control::Law::Stop ? 1 : 0;
+        EXPECT_EQ(r.commanded.v, 0.0) << r.t;
+        EXPECT_EQ(r.commanded.w, 0.0) << r.t;
+      }
+      if (r.t > 2.2) acted_after += (r.commanded.v != 0.0 || r.commanded.w != 0.0) ? 1 : 0;
+    });
+    EXPECT_GE(degenerate, 25);  // every frame of the spell, refused as degenerate (the resection refused too)
+    EXPECT_GT(rows_in_spell, 80);
+    EXPECT_EQ(held_in_spell, rows_in_spell);
+    if (handover) {
+      EXPECT_EQ(stopped, 0);
+      EXPECT_GT(acted_after, 150);  // the servo goes on when the scene is back
+    } else {
+      EXPECT_GT(stopped, 0);
+      EXPECT_EQ(acted_after, 0);
+    }
+  }
 }
 
 TEST(ImagesSource, ATargetImageWithTooFewFeaturesIsRefused) {
