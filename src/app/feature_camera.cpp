@@ -32,7 +32,7 @@ class RenderedFeatureCamera final : public sim::FeatureCamera {
     renderer_.render(geometry::Pose2{}, rgba_);
     vpImageConvert::convert(rgba_, grey_);
     matcher_.setTarget(grey_);
-    renderer_.readDepth(target_depth_);
+    renderer_.readDepth(target_depth_);  // left empty if the renderer has no depth: no check
   }
 
   const std::vector<Eigen::Vector2d>& targetFeatures() const override { return matcher_.targetKeypoints(); }
@@ -65,9 +65,10 @@ class RenderedFeatureCamera final : public sim::FeatureCamera {
     return o;
   }
 
-  /// Sets is_outlier of every match from the depth buffers (evaluation only).
+  /// Sets is_outlier of every match from the target's depth buffer, read once (evaluation only). The current
+  /// view's depth is not needed: the target point is projected at the true pose.
   void check(const geometry::Pose2& pose, vision::Correspondences& out) {
-    if (!renderer_.readDepth(current_depth_)) return;
+    if (target_depth_.getSize() == 0) return;
     const vpHomogeneousMatrix cMw = geometry::worldPoseInCamera(pose);
     const double ax = camera_.alphaX(), ay = camera_.alphaY();
     const double u0 = camera_.u0(), v0 = camera_.v0();
@@ -102,7 +103,7 @@ class RenderedFeatureCamera final : public sim::FeatureCamera {
   vision::FeatureMatcher matcher_;
   vpImage<vpRGBa> rgba_;
   vpImage<unsigned char> grey_;
-  vpImage<float> target_depth_, current_depth_;
+  vpImage<float> target_depth_;
 };
 
 }  // namespace
