@@ -346,10 +346,10 @@ ResectionStats PlanarResection::resect(const Reconstruction &scene, const std::v
   // converges only linearly, and it need not, it only has to bring the outliers
   // out of the threshold), then least squares on the inliers, re-classified,
   // three times; the last must converge.
-  auto solve = [&](ResectionStats &out) {
+  auto solve = [&](ResectionStats &out, bool huber) {
     Eigen::Vector3d delta;
     int iterations = 0;
-    for (; iterations < options.max_iterations / 3; ++iterations) {
+    for (; huber && iterations < options.max_iterations / 3; ++iterations) {
       if (!step(0, 0.5 * options.threshold_px, delta)) break;
       p -= delta;
       if (settled(delta)) break;
@@ -377,9 +377,15 @@ ResectionStats PlanarResection::resect(const Reconstruction &scene, const std::v
     out.high_residual = !out.too_few_points && !out.not_converged && !(rms <= options.max_rms_px);
     return out.accepted();
   };
-  // From the guess (the last pose: the usual case), else from the linear planar
-  // resection.
-  if (!solve(st) && linearGuess(camera, options.threshold_px, p)) solve(st);
+  // From the guess (the last pose: the usual case); else least squares on the points the guess itself explains
+  // (few points at one depth far away make x and phi nearly interchangeable, and Huber's linear pull of two gross
+  // outliers then dragged a guess at the true pose away from its 16 inliers: README, Pixels in the loop); else
+  // from the linear planar resection.
+  const Eigen::Vector3d guess = p;
+  if (!solve(st, true)) {
+    p = guess;
+    if (!solve(st, false) && linearGuess(camera, options.threshold_px, p)) solve(st, true);
+  }
   if (st.accepted()) pose = geometry::Pose2{p(0), p(1), geometry::wrapAngle(p(2))};
   return st;
 }

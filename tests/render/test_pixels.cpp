@@ -44,7 +44,9 @@ TEST(FeatureCamera, SamePoseTwiceGivesTheSameMatches) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.ids[i], b.ids[i]);
     EXPECT_EQ(a.current[i], b.current[i]);
-    if (i > 0) EXPECT_LT(a.ids[i - 1], a.ids[i]);  // increasing target feature ids
+    if (i > 0) {
+      EXPECT_LT(a.ids[i - 1], a.ids[i]);  // increasing target feature ids
+    }
     EXPECT_EQ(a.target[i], camera->targetFeatures()[static_cast<std::size_t>(a.ids[i])]);
   }
   EXPECT_EQ(camera->targetFeatures().size(), static_cast<std::size_t>(sc.features.max_features));
@@ -174,6 +176,42 @@ TEST(RenderedPairs, TheReconstructionFindsTheInitialCameraFarFromTheTarget) {
       EXPECT_NEAR(r.initial.phi, p.phi, 2 * kDeg);
     }
   }
+}
+
+// The resection far from the target, on the pair's own points (measured in the loop from (7, -18, 9), where the
+// robot turned to 36 deg as the FOV-aware references ask): 41 matches, 18 of them reconstructed, 16 true (within
+// 2 px at the true pose), all on the back wall 39 m away, so x and phi are nearly interchangeable. From the true pose
+// as the guess, Huber's linear pull of the two gross outliers (176 and 390 px) dragged the Gauss-Newton iterate
+// away from the 16 inliers and the resection was refused; the epipolar estimate there is degenerate, so the loop
+// had nothing to act on and held for good. Now least squares on the points the guess explains takes over. Bound:
+// 0.05 d0 and 1 deg (the reconstruction's own C0 is 1.8 deg off at this start; measured 0.006 d0, 0.15 deg).
+TEST(RenderedPairs, TheResectionFarFromTheTargetOnOneWall) {
+  const es::vision::Scene scene = es::io::loadScene(kSource + "/scenes/room_textured.yaml");
+  const es::sim::Scenario sc = imagesScenario();
+  auto camera = es::app::makeRenderedFeatureCamera(sc, scene);
+  const es::vision::CameraModel K(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0],
+                                  sc.camera.image_size_px[1]);
+  const es::geometry::Pose2 start{7, -18, 9 * kDeg}, held{7.2102, -19.1509, 36.05 * kDeg};
+  es::vision::Correspondences m0, m;
+  es::sim::FeatureFrameStats stats;
+  camera->match(start, m0, stats);
+  es::vision::ReconstructionOptions o;
+  o.threshold_px = 0.75 * sc.epipoles.resection_threshold_px;
+  es::vision::Reconstruction r;
+  ASSERT_TRUE(es::vision::reconstructPlanar(m0, K, o, r).accepted());
+  camera->match(held, m, stats);
+  const double d0 = std::hypot(start.x, start.z);
+  es::geometry::Pose2 pose{held.x / d0, held.z / d0, held.phi};  // the guess: the true pose
+  es::vision::ResectionOptions ro;
+  ro.threshold_px = sc.epipoles.resection_threshold_px;
+  ro.max_rms_px = sc.epipoles.resection_max_rms_px;
+  es::vision::PlanarResection resection;
+  const es::vision::ResectionStats st = resection.resect(r, m.ids, m.current, K, ro, pose);
+  ASSERT_TRUE(st.accepted()) << st.refusalReason() << ", " << st.inliers << " inliers of " << st.points;
+  EXPECT_GE(st.inliers, 12u);
+  EXPECT_NEAR(pose.x, held.x / d0, 0.05);
+  EXPECT_NEAR(pose.z, held.z / d0, 0.05);
+  EXPECT_NEAR(pose.phi, held.phi, 1 * kDeg);
 }
 
 // The default room's checkers and stripes repeat every cell: a descriptor matches many cells about equally
