@@ -4,6 +4,7 @@
 
 #include "episervo/app/feature_camera.h"
 
+#include <omp.h>
 #include <visp3/core/vpImageConvert.h>
 
 #include <chrono>
@@ -29,6 +30,10 @@ class RenderedFeatureCamera final : public sim::FeatureCamera {
         renderer_(scene, camera_.parameters(), static_cast<unsigned int>(sc.camera.image_size_px[0]),
                   static_cast<unsigned int>(sc.camera.image_size_px[1]), options()),
         matcher_(sc.features) {
+    // ViSP's colour conversion is an OpenMP loop, whose team of workers then spins between frames: a third of the
+    // frame's CPU time (bench_pixels), taken from the renderer's threads and a sweep's other trials. One thread: the
+    // same grey image. (This thread's setting: a sweep builds and runs each trial's camera on its worker.)
+    omp_set_num_threads(1);
     renderer_.render(geometry::Pose2{}, rgba_);
     vpImageConvert::convert(rgba_, grey_);
     matcher_.setTarget(grey_);
