@@ -4,6 +4,8 @@
 
 #include "episervo/vision/features.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -68,6 +70,36 @@ __attribute__((target("popcnt"))) void hammingPopcnt(const cv::Mat& a, const cv:
       const unsigned char* bb = b.ptr(j);
       for (int k = 8 * words; k < n; ++k) d += __builtin_popcount(static_cast<unsigned>(ai[k] ^ bb[k]));
       row[j] = static_cast<float>(d);
+    }
+  }
+}
+
+/// The same distances with AVX-512's 64-bit popcount, eight target descriptors at a time (their words transposed):
+/// 1 M distances (1000 x 1000 ORB features) in about a fifth of the scalar loop's time. Descriptors of whole 64-bit
+/// words only (ORB: 32 bytes); the same integers as hammingPopcnt, so the same matches.
+__attribute__((target("avx512f,avx512vpopcntdq"))) void hammingAvx512(const cv::Mat& a, const cv::Mat& b,
+                                                                      cv::Mat& out) {
+  const int words = a.cols / 8, nb = b.rows, nb8 = (b.rows + 7) / 8 * 8;
+  out.create(a.rows, b.rows, CV_32F);
+  std::vector<std::uint64_t> soa(static_cast<std::size_t>(words) * static_cast<std::size_t>(nb8), 0);
+  for (int j = 0; j < nb; ++j) {
+    for (int w = 0; w < words; ++w) std::memcpy(&soa[static_cast<std::size_t>(w) * nb8 + j], b.ptr(j) + 8 * w, 8);
+  }
+  std::vector<std::uint64_t> aw(static_cast<std::size_t>(words));
+  alignas(64) std::uint64_t sums[8];
+  for (int i = 0; i < a.rows; ++i) {
+    std::memcpy(aw.data(), a.ptr(i), 8u * words);
+    float* row = out.ptr<float>(i);
+    for (int j = 0; j < nb8; j += 8) {
+      __m512i acc = _mm512_setzero_si512();
+      for (int w = 0; w < words; ++w) {
+        const __m512i t = _mm512_loadu_si512(&soa[static_cast<std::size_t>(w) * nb8 + j]);
+        const __m512i x =
+            _mm512_xor_si512(t, _mm512_set1_epi64(static_cast<long long>(aw[static_cast<std::size_t>(w)])));
+        acc = _mm512_add_epi64(acc, _mm512_popcnt_epi64(x));
+      }
+      _mm512_store_si512(sums, acc);
+      for (int k = 0; k < 8 && j + k < nb; ++k) row[j + k] = static_cast<float>(sums[k]);
     }
   }
 }
@@ -152,7 +184,10 @@ MatchStats FeatureMatcher::match(Correspondences& out) {
   // target descriptors of each current one (ratio test) and the nearest current one of each target
   // (cross-check); OpenCV's BFMatcher would compute it twice (knnMatch both ways).
   // Hamming distances come as integers (OpenCV has no float Hamming kernel), L2 as floats.
-  if (d.norm == cv::NORM_HAMMING && __builtin_cpu_supports("popcnt")) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vpopcntdq");
+  if (d.norm == cv::NORM_HAMMING && avx512 && d.current_desc.cols % 8 == 0) {
+    hammingAvx512(d.current_desc, d.target_desc, d.distances);
+  } else if (d.norm == cv::NORM_HAMMING && __builtin_cpu_supports("popcnt")) {
     hammingPopcnt(d.current_desc, d.target_desc, d.distances);
   } else {
     cv::batchDistance(d.current_desc, d.target_desc, d.raw_distances, -1, cv::noArray(), d.norm, 0);

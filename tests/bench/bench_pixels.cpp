@@ -2,10 +2,13 @@
 // textured room. BM_ImagesFrame: one camera frame along the Fig. 2 a path, by stage (render with the grey
 // conversion, detect and describe, match; the depth check is evaluation and timed apart) plus the estimator
 // (planar_ransac). BM_ImagesRun: the whole closed loop (Simulation::run, 30 Hz camera, 100 Hz control) for
-// 10 s of the Fig. 2 a scenario: its real-time factor is simulated time / CPU time (counter `rt_factor`).
+// 10 s of the Fig. 2 a scenario: its real-time factor is simulated time / wall time (counter `rt_factor`; the
+// issue's measure, 2 cores) and simulated time / the process's CPU time, every thread (`rt_factor_cpu`: the
+// renderer's threads included). Both benchmarks report the process's CPU time (MeasureProcessCPUTime).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <string>
 
 #include "episervo/app/feature_camera.h"
@@ -56,22 +59,34 @@ void BM_ImagesFrame(benchmark::State& state) {
   state.counters["check_ms"] = check / n;
   state.counters["matches"] = matches / n;
 }
-BENCHMARK(BM_ImagesFrame)->ArgName("detector")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(100);
+BENCHMARK(BM_ImagesFrame)
+    ->ArgName("detector")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(100)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ImagesRun(benchmark::State& state) {
   es::sim::Scenario sc = scenario(0);
   sc.sim.duration_s = 10.0;
   const es::vision::Scene scene = es::io::loadScene(sc.scene);
+  double cpu_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     es::sim::Simulation sim(sc, &scene, es::app::renderedFeatureCameras());
     state.ResumeTiming();
+    const std::clock_t c0 = std::clock();  // the process's CPU time, all threads
     benchmark::DoNotOptimize(sim.run());
+    cpu_s += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   }
-  state.counters["rt_factor"] =
-      benchmark::Counter(sc.sim.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const double simulated = sc.sim.duration_s * static_cast<double>(state.iterations());
+  state.counters["rt_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // / wall time
+  state.counters["rt_factor_cpu"] = simulated / cpu_s;
 }
-BENCHMARK(BM_ImagesRun)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_ImagesRun)->Unit(benchmark::kMillisecond)->Iterations(2)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 
