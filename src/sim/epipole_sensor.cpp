@@ -73,6 +73,8 @@ EpipoleSensor::EpipoleSensor(const Scenario& sc, const vision::Scene& scene, std
   }
   const std::size_t n = camera_ ? target_.size() : scene.landmarks.size();
   current_.ids.reserve(n);
+  refused_ids_.reserve(n);
+  refused_current_.reserve(n);
   current_.pixels.reserve(n);
   current_.depths.reserve(n);
   matches_.ids.reserve(n);
@@ -158,7 +160,19 @@ void EpipoleSensor::measure(const geometry::Pose2& pose, control::EpipoleMeasure
       rec.refusal = "";
     }
   }
-  if (handover_) applyHandover(st, m, rec);
+  if (handover_) {
+    // A refusal of the very frame refused before (same matches: the robot held still) would repeat forever.
+    repeated_refusal_ =
+        !m.valid && !first_frame_ && matches_.ids == refused_ids_ && matches_.current == refused_current_;
+    if (m.valid) {
+      refused_ids_.clear();
+      refused_current_.clear();
+    } else {
+      refused_ids_.assign(matches_.ids.begin(), matches_.ids.end());
+      refused_current_.assign(matches_.current.begin(), matches_.current.end());
+    }
+    applyHandover(st, m, rec);
+  }
   first_frame_ = false;
   if (m.valid && !m.rotation_only) m.branch = filterBranch(m.branch);
 }
@@ -195,7 +209,9 @@ void EpipoleSensor::applyHandover(const vision::EstimatorStats& st, control::Epi
     return;
   }
   // No parallax: refused as degenerate (not for a high residual or too few points), or rotation-only.
-  const bool no_parallax = (st.degenerate && !st.too_few_points && !st.high_residual) || m.rotation_only;
+  // A refusal repeated on an identical frame (the robot held still) is bridged like one: holding would not change it.
+  const bool no_parallax =
+      (st.degenerate && !st.too_few_points && !st.high_residual) || m.rotation_only || repeated_refusal_;
   const bool use = handover_->update(matches_, st.accepted() && !m.rotation_only && m.valid, no_parallax);
   if (handover_->record().valid) handover_->fillPosition(m);  // step 2's depth, whichever measurement is used
   if (!use) return;

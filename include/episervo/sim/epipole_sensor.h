@@ -114,6 +114,11 @@ private:
   void applyHandover(const vision::EstimatorStats& st, control::EpipoleMeasurement& m, EstimateRecord& rec);
   std::unique_ptr<ResectionHandover> handover_;
   bool first_frame_ = true;
+  /// The last refused frame's matches: a robot holding on a refused frame sees the same image again (a rendered
+  /// view does not change at rest), and the same refusal would follow forever; the hand-over bridges it.
+  std::vector<int> refused_ids_;
+  std::vector<Eigen::Vector2d> refused_current_;
+  bool repeated_refusal_ = false;
   // Third view (depth correction).
   void measureThirdView(control::ThirdViewMeasurement& m);
   bool third_view_ = false;

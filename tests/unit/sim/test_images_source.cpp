@@ -104,6 +104,36 @@ class PlanarSpellCamera final : public sim::FeatureCamera {
   long frame_ = 0;
 };
 
+/// A camera that, from `from_s` on, returns the view from one fixed pose beside the target, (-3, 0, 0): the current
+/// camera's centre is in the target's image plane, the epipole at infinity (refused), and the frame is the same
+/// every time, as a rendered view of a robot holding still.
+class StillBesideCamera final : public sim::FeatureCamera {
+ public:
+  StillBesideCamera(const sim::Scenario& sc, const vision::Scene& scene, double from_s)
+      : scene_(scene),
+        camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
+        from_frame_(static_cast<long>(std::ceil(from_s * sc.camera.rate_hz))) {
+    vision::projectLandmarks(scene_, geo::Pose2{}, camera_, target_);
+  }
+  const std::vector<Eigen::Vector2d>& targetFeatures() const override { return target_.pixels; }
+  void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
+    vision::projectLandmarks(scene_, frame_++ >= from_frame_ ? geo::Pose2{-3.0, 0.0, 0.0} : pose, camera_, current_);
+    vision::matchCorrespondences(current_, target_, out);
+    for (int& id : out.ids)
+      id = static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), id) - target_.ids.begin());
+    stats.features = static_cast<int>(current_.size());
+    stats.matches = static_cast<int>(out.size());
+  }
+  double now() const override { return 0.0; }
+
+ private:
+  const vision::Scene& scene_;
+  vision::CameraModel camera_;
+  vision::ImagePoints target_, current_;
+  long from_frame_;
+  long frame_ = 0;
+};
+
 sim::Scenario imagesScenario() {
   sim::Scenario sc;
   sc.epipoles.source = sim::EpipolesConfig::Source::Images;
@@ -198,6 +228,39 @@ TEST(ImagesSource, DegenerateFramesFarFromTheTargetHoldWithTheHandover) {
     } else {
       EXPECT_GT(stopped, 0);
       EXPECT_EQ(acted_after, 0);
+    }
+  }
+}
+
+// A refused frame on which the robot holds is seen again, identical (a rendered view does not change at rest), and
+// so refused again: without more, the robot would hold for good (the Fig. 2 a start on the textured room held 9 m
+// away on an `epipole_at_infinity` frame). With the hand-over, a refusal repeated on an identical frame is bridged
+// by the resected pose, as a degenerate frame is. Here the view from (-3, 0, 0), resected exactly.
+TEST(ImagesSource, ARefusalRepeatedOnAnIdenticalFrameIsBridgedByTheHandover) {
+  const vision::Scene scene = room();
+  const sim::FeatureCameraFactory cameras = [](const sim::Scenario& s, const vision::Scene& sc_scene) {
+    return std::make_unique<StillBesideCamera>(s, sc_scene, 1.0);
+  };
+  for (const bool handover : {false, true}) {
+    SCOPED_TRACE(handover ? "hand-over" : "no hand-over");
+    sim::Scenario sc = imagesScenario();
+    if (handover) sc.epipoles.handover = sim::EpipolesConfig::Handover::Resection;
+    sim::Simulation simulation(sc, &scene, cameras);
+    int refused = 0, bridged = 0, frames = 0;
+    simulation.run([&](const sim::StepRecord& r) {
+      if (!r.estimate.frame || r.t < 1.0) return;
+      ++frames;
+      refused += std::string(r.estimate.refusal) == "epipole_at_infinity" ? 1 : 0;
+      if (r.handover.used) {
+        ++bridged;
+        EXPECT_TRUE(r.measurement_valid) << r.t;
+      }
+    });
+    EXPECT_GT(frames, 80);
+    if (handover) {
+      EXPECT_GT(bridged, 0);
+    } else {
+      EXPECT_EQ(refused, frames);  // every frame refused: the robot holds to the end
     }
   }
 }
