@@ -36,6 +36,10 @@ controller:
   M: 0.5
   N: 0.4
   depth_correction: true
+  # The target's view must stay inside the current image, not only its axis point (README, Pixels in the loop):
+  # seen from 30-40 m the room the target saw spans about +-13 deg, so the axis point is kept within
+  # 28 - 13 = 15 deg of the optical axis, alpha tan(15 deg) = 160 px: a margin of 320 - 160 px.
+  fov_axis_margin_px: 160
 sim:
   dt_s: 0.01
   duration_s: 140.0            # step 2 runs after T = 100 s
