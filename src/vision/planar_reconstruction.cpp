@@ -152,7 +152,11 @@ ReconstructionStats reconstructPlanar(const Correspondences &pair, const CameraM
   PlanarRansacOptions ro;
   ro.threshold_px = options.threshold_px;
   ro.max_iterations = options.ransac_iterations;
-  ro.min_iterations = std::min(10, options.ransac_iterations);
+  // Once per run, so every sample is drawn: the adaptive stop assumes one structure, and far from the target
+  // (features mostly on the far walls) a wrong model can fit nearly as many pairs as the true one; its
+  // samples, met first, stopped the search after 10 (ORB at (7, -18, 9): 58 against 63 inliers, C0 on
+  // the wrong side of the target's axis; README, Pixels in the loop).
+  ro.min_iterations = options.ransac_iterations;
   ro.cheirality = K;
   ro.seed = options.seed;
   PlanarWorkspace ws;
@@ -349,10 +353,10 @@ ResectionStats PlanarResection::resect(const Reconstruction &scene, const std::v
   // converges only linearly, and it need not, it only has to bring the outliers
   // out of the threshold), then least squares on the inliers, re-classified,
   // three times; the last must converge.
-  auto solve = [&](ResectionStats &out) {
+  auto solve = [&](ResectionStats &out, bool huber) {
     Eigen::Vector3d delta;
     int iterations = 0;
-    for (; iterations < options.max_iterations / 3; ++iterations) {
+    for (; huber && iterations < options.max_iterations / 3; ++iterations) {
       if (!step(0, 0.5 * options.threshold_px, delta)) break;
       p -= delta;
       if (settled(delta)) break;
@@ -380,9 +384,15 @@ ResectionStats PlanarResection::resect(const Reconstruction &scene, const std::v
     out.high_residual = !out.too_few_points && !out.not_converged && !(rms <= options.max_rms_px);
     return out.accepted();
   };
-  // From the guess (the last pose: the usual case), else from the linear planar
-  // resection.
-  if (!solve(st) && linearGuess(camera, options.threshold_px, p)) solve(st);
+  // From the guess (the last pose: the usual case); else least squares on the points the guess itself explains
+  // (few points at one depth far away make x and phi nearly interchangeable, and Huber's linear pull of two gross
+  // outliers then dragged a guess at the true pose away from its 16 inliers: README, Pixels in the loop); else
+  // from the linear planar resection.
+  const Eigen::Vector3d guess = p;
+  if (!solve(st, true)) {
+    p = guess;
+    if (!solve(st, false) && linearGuess(camera, options.threshold_px, p)) solve(st, true);
+  }
   if (st.accepted()) pose = geometry::Pose2{p(0), p(1), geometry::wrapAngle(p(2))};
   return st;
 }
