@@ -3,7 +3,8 @@
 # correspondences (planar_ransac, the near-goal hand-over to the resected camera), the FOV-aware servo,
 # depth correction (step 2) after T = 100 s, rendered camera images, the composite video, the figures
 # and the run page (out/default/index.html). Start: the first case of the paper's Fig. 2, (-3, -8, -30 deg).
-# Fast path, analytic epipoles and no images: config/scenarios/analytic.yaml.
+# Analytic path: --set epipoles.source=analytic (the noise below is then not applied, with a warning);
+# fast path, analytic epipoles and no images: config/scenarios/analytic.yaml.
 name: default
 scene: ../../scenes/default.yaml
 robot:
