@@ -15,6 +15,7 @@
 #include <opencv2/features2d.hpp>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "episervo/common/config_error.h"
 
@@ -74,28 +75,44 @@ __attribute__((target("popcnt"))) void hammingPopcnt(const cv::Mat& a, const cv:
   }
 }
 
-/// The same distances with AVX-512's 64-bit popcount, eight target descriptors at a time (their words transposed):
-/// 1 M distances (1000 x 1000 ORB features) in about a fifth of the scalar loop's time. Descriptors of whole 64-bit
-/// words only (ORB: 32 bytes); the same integers as hammingPopcnt, so the same matches.
-__attribute__((target("avx512f,avx512vpopcntdq"))) void hammingAvx512(const cv::Mat& a, const cv::Mat& b,
-                                                                      cv::Mat& out) {
-  const int words = a.cols / 8, nb = b.rows, nb8 = (b.rows + 7) / 8 * 8;
-  out.create(a.rows, b.rows, CV_32F);
-  std::vector<std::uint64_t> soa(static_cast<std::size_t>(words) * static_cast<std::size_t>(nb8), 0);
-  for (int j = 0; j < nb; ++j) {
-    for (int w = 0; w < words; ++w) std::memcpy(&soa[static_cast<std::size_t>(w) * nb8 + j], b.ptr(j) + 8 * w, 8);
+/// The CPU has AVX-512's 64-bit popcount (hammingAvx512()).
+bool hasAvx512Popcount() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vpopcntdq");
+  return yes;
+}
+
+/// The target descriptors \p b, of whole 64-bit words, transposed for hammingAvx512(): word w of descriptor j at
+/// words[w * stride + j], stride = b.rows rounded up to 8 (the padding zero). Done once per target image.
+void transposeWords(const cv::Mat& b, std::vector<std::uint64_t>& words, int& stride) {
+  const int n = b.cols / 8;
+  stride = (b.rows + 7) / 8 * 8;
+  words.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(stride), 0);
+  for (int j = 0; j < b.rows; ++j) {
+    for (int w = 0; w < n; ++w) std::memcpy(&words[static_cast<std::size_t>(w) * stride + j], b.ptr(j) + 8 * w, 8);
   }
-  std::vector<std::uint64_t> aw(static_cast<std::size_t>(words));
+}
+
+/// The same distances as hammingPopcnt with AVX-512's 64-bit popcount, eight target descriptors at a time, against
+/// the target's words transposed once (transposeWords(): \p nb descriptors, \p stride): 1 M distances (1000 x 1000
+/// ORB features) in about a fifth of the scalar loop's time. Descriptors of whole 64-bit words only (ORB: 32 bytes);
+/// the same integers as hammingPopcnt, so the same matches. \p row_words: scratch, reused between frames.
+__attribute__((target("avx512f,avx512vpopcntdq"))) void hammingAvx512(const cv::Mat& a,
+                                                                      const std::vector<std::uint64_t>& soa, int nb,
+                                                                      int stride, std::vector<std::uint64_t>& row_words,
+                                                                      cv::Mat& out) {
+  const int words = a.cols / 8;
+  out.create(a.rows, nb, CV_32F);
+  row_words.resize(static_cast<std::size_t>(words));
   alignas(64) std::uint64_t sums[8];
   for (int i = 0; i < a.rows; ++i) {
-    std::memcpy(aw.data(), a.ptr(i), 8u * words);
+    std::memcpy(row_words.data(), a.ptr(i), 8u * words);
     float* row = out.ptr<float>(i);
-    for (int j = 0; j < nb8; j += 8) {
+    for (int j = 0; j < stride; j += 8) {
       __m512i acc = _mm512_setzero_si512();
       for (int w = 0; w < words; ++w) {
-        const __m512i t = _mm512_loadu_si512(&soa[static_cast<std::size_t>(w) * nb8 + j]);
+        const __m512i t = _mm512_loadu_si512(&soa[static_cast<std::size_t>(w) * stride + j]);
         const __m512i x =
-            _mm512_xor_si512(t, _mm512_set1_epi64(static_cast<long long>(aw[static_cast<std::size_t>(w)])));
+            _mm512_xor_si512(t, _mm512_set1_epi64(static_cast<long long>(row_words[static_cast<std::size_t>(w)])));
         acc = _mm512_add_epi64(acc, _mm512_popcnt_epi64(x));
       }
       _mm512_store_si512(sums, acc);
@@ -119,6 +136,9 @@ struct FeatureMatcher::Impl {
   std::vector<float> best_current_distance;
   std::vector<std::pair<int, int>> candidates;  // (target, current) after the ratio test
   std::vector<std::pair<int, int>> kept;        // ... and the cross-check
+  /// The target's descriptors transposed for hammingAvx512() (empty when that kernel is not used).
+  std::vector<std::uint64_t> target_words, row_words;
+  int target_stride = 0;
 
   explicit Impl(const FeatureOptions& o) : options(o) {
     options.validate();
@@ -162,6 +182,9 @@ int FeatureMatcher::setTarget(const vpImage<unsigned char>& image) {
   d.describe(image, d.target_keys, d.target_desc);
   d.target_points.clear();
   for (const cv::KeyPoint& k : d.target_keys) d.target_points.emplace_back(k.pt.x, k.pt.y);
+  d.target_words.clear();
+  if (d.norm == cv::NORM_HAMMING && hasAvx512Popcount() && d.target_desc.cols % 8 == 0)
+    transposeWords(d.target_desc, d.target_words, d.target_stride);
   d.has_target = true;
   return static_cast<int>(d.target_keys.size());
 }
@@ -184,9 +207,8 @@ MatchStats FeatureMatcher::match(Correspondences& out) {
   // target descriptors of each current one (ratio test) and the nearest current one of each target
   // (cross-check); OpenCV's BFMatcher would compute it twice (knnMatch both ways).
   // Hamming distances come as integers (OpenCV has no float Hamming kernel), L2 as floats.
-  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vpopcntdq");
-  if (d.norm == cv::NORM_HAMMING && avx512 && d.current_desc.cols % 8 == 0) {
-    hammingAvx512(d.current_desc, d.target_desc, d.distances);
+  if (!d.target_words.empty() && d.current_desc.cols == d.target_desc.cols) {
+    hammingAvx512(d.current_desc, d.target_words, d.target_desc.rows, d.target_stride, d.row_words, d.distances);
   } else if (d.norm == cv::NORM_HAMMING && __builtin_cpu_supports("popcnt")) {
     hammingPopcnt(d.current_desc, d.target_desc, d.distances);
   } else {
