@@ -443,6 +443,22 @@ std::vector<std::string> runSettings(const RunData& r, const fs::path& plots, co
   return s;
 }
 
+/// \p out_prefix made absolute, its folder created: the prefix of a figure's files.
+fs::path figurePrefix(const std::string& out_prefix) {
+  const fs::path prefix = fs::absolute(out_prefix);
+  std::error_code ec;
+  if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path(), ec);
+  if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
+  return prefix;
+}
+
+/// `<prefix>.png`, `<prefix>.svg` (the formats \p options asks for): the files of a one-figure script.
+std::vector<std::string> figureFiles(const fs::path& prefix, const PlotOptions& options) {
+  std::vector<std::string> files;
+  for (const std::string& e : formatList(options)) files.push_back(prefix.string() + "." + e);
+  return files;
+}
+
 /// runGnuplot() with its messages in `<prefix>_gnuplot.log` beside the figures, removed when all went
 /// well; after a failure, none of the \p expected figures is left behind.
 void runGnuplotOrClean(const PlotOptions& options, const std::string& script, const std::vector<std::string>& settings,
@@ -536,12 +552,7 @@ void writeComparisonPlots(const std::vector<std::string>& run_dirs, const std::v
   for (const std::string& d : run_dirs) runs.push_back(readRun(d));
   const std::string script = findPlotScript("plot-compare.gp", options);
 
-  const fs::path prefix = fs::absolute(out_prefix);
-  std::error_code ec;
-  if (!prefix.parent_path().empty()) {
-    fs::create_directories(prefix.parent_path(), ec);
-    if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
-  }
+  const fs::path prefix = figurePrefix(out_prefix);
 
   Extent ext;
   double tmin = runs.front().t.front(), tmax = runs.front().t.back();
@@ -598,10 +609,7 @@ void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std:
     for (std::size_t i = 0; i < r.t.size(); ++i) ext.add(r.x[i], r.z[i]);
   }
   for (const auto& l : landmarks_xz) ext.add(l[0], l[1]);
-  const fs::path prefix = fs::absolute(out_prefix);
-  std::error_code ec;
-  if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path(), ec);
-  if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
+  const fs::path prefix = figurePrefix(out_prefix);
   TempDir tmp;
   const std::string landmarks = (fs::path(tmp.path()) / "landmarks.csv").string();
   {
@@ -634,9 +642,7 @@ void writeFovComparisonPlot(const std::vector<std::string>& run_dirs, const std:
     s.push_back("LOG[" + std::to_string(i + 1) + "]=" + gpString((fs::path(run_dirs[i]) / "log.csv").string()));
     s.push_back("LABEL[" + std::to_string(i + 1) + "]=" + gpString(labels[i]));
   }
-  std::vector<std::string> expected;
-  for (const std::string& e : formatList(options)) expected.push_back(prefix.string() + "." + e);
-  runGnuplotOrClean(options, script, s, prefix, expected);
+  runGnuplotOrClean(options, script, s, prefix, figureFiles(prefix, options));
 }
 
 void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vector<std::string>& labels,
@@ -647,10 +653,7 @@ void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vec
   if (out_prefix.empty()) throw std::invalid_argument("plots: writeCdfPlot needs an output prefix");
   const std::string formats = formatsSetting(options);
   const std::string script = findPlotScript("plot-cdf.gp", options);
-  const fs::path prefix = fs::absolute(out_prefix);
-  std::error_code ec;
-  if (!prefix.parent_path().empty()) fs::create_directories(prefix.parent_path(), ec);
-  if (ec) throw std::runtime_error("plots: cannot create '" + prefix.parent_path().string() + "': " + ec.message());
+  const fs::path prefix = figurePrefix(out_prefix);
   TempDir tmp;
   const std::size_t n = series.size();
   std::vector<std::string> s = {"n_series=" + std::to_string(n),          "array DATA[" + std::to_string(n) + "]",
@@ -671,9 +674,7 @@ void writeCdfPlot(const std::vector<std::vector<double>>& series, const std::vec
     s.push_back("DATA[" + std::to_string(i + 1) + "]=" + gpString(data));
     s.push_back("LABEL[" + std::to_string(i + 1) + "]=" + gpString(labels[i]));
   }
-  std::vector<std::string> expected;
-  for (const std::string& e : formatList(options)) expected.push_back(prefix.string() + "." + e);
-  runGnuplotOrClean(options, script, s, prefix, expected);
+  runGnuplotOrClean(options, script, s, prefix, figureFiles(prefix, options));
 }
 
 }  // namespace app
