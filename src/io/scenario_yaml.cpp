@@ -491,7 +491,7 @@ void dropNoiseOverriddenBySource(ScenarioBuilder& builder, sim::EpipolesConfig::
   const auto source = builder.origins().find("epipoles.source");
   if (source == builder.origins().end() || !isOverrideOrigin(source->second.file)) return;
   if (sc.epipoles.source == sim::EpipolesConfig::Source::Estimated || sc.epipoles.source == file_source) return;
-  const std::string source_name = sc.epipoles.source == sim::EpipolesConfig::Source::Analytic ? "analytic" : "images";
+  const std::string source_name = Codec<sim::EpipolesConfig::Source>::write(sc.epipoles.source);
   const auto drop = [&](const char* key, double& value, const char* what) {
     const auto it = builder.origins().find(key);
     if (value == 0.0 || it == builder.origins().end() || isOverrideOrigin(it->second.file)) return;

@@ -49,15 +49,20 @@ const char* kGood =
     "  dt_s: 0.01\n"
     "  duration_s: 20.0\n";
 
+/// The comma-separated fields of one CSV line (a trailing comma ends with an empty field).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) fields.push_back(c);
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
 std::vector<std::string> csvHeader(const std::string& path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream ss(line);
-  std::string c;
-  while (std::getline(ss, c, ',')) cols.push_back(c);
-  return cols;
+  return csvFields(line);
 }
 
 TEST_F(Cli, RunWritesTheThreeFilesOfTheContract) {
@@ -235,10 +240,7 @@ TEST_F(Cli, HeldColumnMarksTheRowsWhoseEpipolesWereNotMeasured) {
   double max_inside = 0.0, max_outside = 0.0;
   long zeros = 0;
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
-    if (line.back() == ',') f.push_back("");
+    const std::vector<std::string> f = csvFields(line);
     const double t = std::stod(f[at("t_s")]), held = std::stod(f[at("held_s")]);
     if (held == 0.0) ++zeros;
     if (t >= 2.0 && t < 3.1)
@@ -300,24 +302,17 @@ TEST_F(Cli, TheDefaultScenarioRunsAnalyticWithOneSet) {
 
 /// Total variation of column \p col of a run's log.csv over rows with t_s < \p until [its unit].
 double totalVariation(const std::string& log, const std::string& col, double until) {
-  std::ifstream in(log);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = [&] {
-    std::vector<std::string> cols;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
-    return cols;
-  }();
+  const std::vector<std::string> header = csvHeader(log);
   const auto index = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   const std::size_t it = index("t_s"), ic = index(col);
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
   double tv = 0.0, last = std::nan("");
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = csvFields(line);
     if (std::stod(cells.at(it)) >= until) break;
     const double v = std::stod(cells.at(ic));
     if (!std::isnan(last)) tv += std::fabs(v - last);
