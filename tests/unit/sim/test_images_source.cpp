@@ -22,116 +22,112 @@ namespace sim = episervo::sim;
 namespace vision = episervo::vision;
 namespace geo = episervo::geometry;
 
-/// Matches = the landmarks seen in both views (exact projections); from `lose_at_s` on, only `kept` of them.
-class ScriptedCamera final : public sim::FeatureCamera {
+/// The part the scripted cameras share: the scene's exact projections, matched by landmark id, as a renderer's
+/// features would be; each camera scripts what its matches become over the frames.
+class ProjectedCamera : public sim::FeatureCamera {
  public:
-  ScriptedCamera(const sim::Scenario& sc, const vision::Scene& scene, double lose_at_s, std::size_t kept)
+  ProjectedCamera(const sim::Scenario& sc, const vision::Scene& scene)
       : scene_(scene),
         camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-        lose_at_frame_(static_cast<long>(std::ceil(lose_at_s * sc.camera.rate_hz))),
-        kept_(kept) {
+        rate_hz_(sc.camera.rate_hz) {
     vision::projectLandmarks(scene_, geo::Pose2{}, camera_, target_);
   }
   const std::vector<Eigen::Vector2d>& targetFeatures() const override { return target_.pixels; }
-  void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
+  double now() const override { return 0.0; }
+
+ protected:
+  /// The first camera frame at or after \p t_s.
+  long frameAt(double t_s) const { return static_cast<long>(std::ceil(t_s * rate_hz_)); }
+  /// The landmarks seen from \p pose and from the target, their ids still the landmarks'.
+  void project(const geo::Pose2& pose, vision::Correspondences& out) {
     vision::projectLandmarks(scene_, pose, camera_, current_);
     vision::matchCorrespondences(current_, target_, out);
-    // Landmark ids -> target feature indices (target_.ids is increasing: a binary search).
-    for (int& id : out.ids)
-      id = static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), id) - target_.ids.begin());
+  }
+  /// A landmark id -> its target feature's index (target_.ids is increasing: a binary search).
+  int targetIndex(int id) const {
+    return static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), id) - target_.ids.begin());
+  }
+  void fillStats(const vision::Correspondences& out, sim::FeatureFrameStats& stats) const {
+    stats.features = static_cast<int>(current_.size());
+    stats.matches = static_cast<int>(out.size());
+  }
+
+  const vision::Scene& scene_;
+  long frame_ = 0;
+
+ private:
+  vision::CameraModel camera_;
+  double rate_hz_;
+  vision::ImagePoints target_, current_;
+};
+
+/// Matches = the landmarks seen in both views (exact projections); from `lose_at_s` on, only `kept` of them.
+class ScriptedCamera final : public ProjectedCamera {
+ public:
+  ScriptedCamera(const sim::Scenario& sc, const vision::Scene& scene, double lose_at_s, std::size_t kept)
+      : ProjectedCamera(sc, scene), lose_at_frame_(frameAt(lose_at_s)), kept_(kept) {}
+  void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
+    project(pose, out);
+    for (int& id : out.ids) id = targetIndex(id);
     if (frame_++ >= lose_at_frame_ && out.size() > kept_) {
       out.ids.resize(kept_);
       out.current.resize(kept_);
       out.target.resize(kept_);
       out.is_outlier.resize(kept_);
     }
-    stats.features = static_cast<int>(current_.size());
-    stats.matches = static_cast<int>(out.size());
+    fillStats(out, stats);
   }
-  double now() const override { return 0.0; }
 
  private:
-  const vision::Scene& scene_;
-  vision::CameraModel camera_;
-  vision::ImagePoints target_, current_;
   long lose_at_frame_;
   std::size_t kept_;
-  long frame_ = 0;
 };
 
 /// Matches of a camera that, from `from_s` to `until_s`, sees only the floor's landmarks (the floor points and the
 /// boxes' bottom corners, all on the plane y = 0.5 m: the epipolar estimate is degenerate, a plane-induced
 /// homography that is no rotation), their ids those of the first target features, in order (so the resection
 /// against the reconstructed points is refused). Otherwise all the landmarks seen, as ScriptedCamera.
-class PlanarSpellCamera final : public sim::FeatureCamera {
+class PlanarSpellCamera final : public ProjectedCamera {
  public:
   PlanarSpellCamera(const sim::Scenario& sc, const vision::Scene& scene, double from_s, double until_s)
-      : scene_(scene),
-        camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-        from_frame_(static_cast<long>(std::ceil(from_s * sc.camera.rate_hz))),
-        until_frame_(static_cast<long>(std::ceil(until_s * sc.camera.rate_hz))) {
-    vision::projectLandmarks(scene_, geo::Pose2{}, camera_, target_);
-  }
-  const std::vector<Eigen::Vector2d>& targetFeatures() const override { return target_.pixels; }
+      : ProjectedCamera(sc, scene), from_frame_(frameAt(from_s)), until_frame_(frameAt(until_s)) {}
   void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
-    vision::projectLandmarks(scene_, pose, camera_, current_);
-    vision::matchCorrespondences(current_, target_, out);
+    project(pose, out);
     const bool spell = frame_ >= from_frame_ && frame_ < until_frame_;
     ++frame_;
     vision::Correspondences kept;
     int wrong_id = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-      const int index =
-          static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), out.ids[i]) - target_.ids.begin());
       const bool floor = scene_.landmarks[static_cast<std::size_t>(out.ids[i])].position[1] > 0.49;
       if (spell && !floor) continue;
-      kept.ids.push_back(spell ? wrong_id++ : index);
+      kept.ids.push_back(spell ? wrong_id++ : targetIndex(out.ids[i]));
       kept.current.push_back(out.current[i]);
       kept.target.push_back(out.target[i]);
       kept.is_outlier.push_back(0);
     }
     out = kept;
-    stats.features = static_cast<int>(current_.size());
-    stats.matches = static_cast<int>(out.size());
+    fillStats(out, stats);
   }
-  double now() const override { return 0.0; }
 
  private:
-  const vision::Scene& scene_;
-  vision::CameraModel camera_;
-  vision::ImagePoints target_, current_;
   long from_frame_, until_frame_;
-  long frame_ = 0;
 };
 
 /// A camera that, from `from_s` on, returns the view from one fixed pose beside the target, (-3, 0, 0): the current
 /// camera's centre is in the target's image plane, the epipole at infinity (refused), and the frame is the same
 /// every time, as a rendered view of a robot holding still.
-class StillBesideCamera final : public sim::FeatureCamera {
+class StillBesideCamera final : public ProjectedCamera {
  public:
   StillBesideCamera(const sim::Scenario& sc, const vision::Scene& scene, double from_s)
-      : scene_(scene),
-        camera_(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0], sc.camera.image_size_px[1]),
-        from_frame_(static_cast<long>(std::ceil(from_s * sc.camera.rate_hz))) {
-    vision::projectLandmarks(scene_, geo::Pose2{}, camera_, target_);
-  }
-  const std::vector<Eigen::Vector2d>& targetFeatures() const override { return target_.pixels; }
+      : ProjectedCamera(sc, scene), from_frame_(frameAt(from_s)) {}
   void match(const geo::Pose2& pose, vision::Correspondences& out, sim::FeatureFrameStats& stats) override {
-    vision::projectLandmarks(scene_, frame_++ >= from_frame_ ? geo::Pose2{-3.0, 0.0, 0.0} : pose, camera_, current_);
-    vision::matchCorrespondences(current_, target_, out);
-    for (int& id : out.ids)
-      id = static_cast<int>(std::lower_bound(target_.ids.begin(), target_.ids.end(), id) - target_.ids.begin());
-    stats.features = static_cast<int>(current_.size());
-    stats.matches = static_cast<int>(out.size());
+    project(frame_++ >= from_frame_ ? geo::Pose2{-3.0, 0.0, 0.0} : pose, out);
+    for (int& id : out.ids) id = targetIndex(id);
+    fillStats(out, stats);
   }
-  double now() const override { return 0.0; }
 
  private:
-  const vision::Scene& scene_;
-  vision::CameraModel camera_;
-  vision::ImagePoints target_, current_;
   long from_frame_;
-  long frame_ = 0;
 };
 
 sim::Scenario imagesScenario() {
