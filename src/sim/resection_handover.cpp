@@ -9,18 +9,29 @@
 namespace episervo {
 namespace sim {
 
+vision::ReconstructionOptions handoverReconstructionOptions(const EpipolesConfig& config, std::uint64_t seed) {
+  vision::ReconstructionOptions o;
+  o.threshold_px = 0.75 * config.resection_threshold_px;
+  o.min_points = config.estimator.min_points;
+  o.seed = seed;
+  return o;
+}
+
+vision::ResectionOptions handoverResectionOptions(const EpipolesConfig& config) {
+  vision::ResectionOptions o;
+  o.threshold_px = config.resection_threshold_px;
+  o.max_rms_px = config.resection_max_rms_px;
+  o.min_points = config.estimator.min_points;
+  return o;
+}
+
 ResectionHandover::ResectionHandover(const EpipolesConfig& config, const vision::CameraModel& believed,
                                      std::uint64_t seed, bool third_view)
-    : camera_(believed), handover_distance_(config.handover_distance), third_view_(third_view) {
-  // The Sampson distance of a correspondence has the spread sigma of one coordinate; the reprojection error of a
-  // resected point near the goal carries the current and the target noise, sqrt(2) sigma per coordinate (a 2-D norm of
-  // RMS 2 sigma): 3/4 of the resection's threshold is the same number of sigmas.
-  reconstruction_options_.threshold_px = 0.75 * config.resection_threshold_px;
-  reconstruction_options_.min_points = config.estimator.min_points;
-  reconstruction_options_.seed = seed;
-  resection_options_.threshold_px = config.resection_threshold_px;
-  resection_options_.max_rms_px = config.resection_max_rms_px;
-  resection_options_.min_points = config.estimator.min_points;
+    : camera_(believed),
+      reconstruction_options_(handoverReconstructionOptions(config, seed)),
+      resection_options_(handoverResectionOptions(config)),
+      handover_distance_(config.handover_distance),
+      third_view_(third_view) {
   growth_options_.views = config.resection_growth_views;
   growth_options_.threshold_px = config.resection_threshold_px;
 }

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "episervo/app/feature_camera.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/io/scene_yaml.h"
+#include "episervo/sim/resection_handover.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/epipole_estimator.h"
@@ -154,24 +156,30 @@ TEST(RenderedPairs, AkazeMatchesNearTheTarget) {
 // stop (10 samples at w = 0.76) ended the search on the wrong model for seed 1; all samples are drawn now. Bound:
 // C0's bearing atan(x / -z) within 3 deg and its heading within 2 deg for every seed (ORB's epipoles are 1-2 deg
 // off at 18-19 m, README Pixels in the loop; measured 1.8 and 0.9 deg at (7, -18, 9), 0.2 and 0.1 at (-4, -14, 0)).
-TEST(RenderedPairs, TheReconstructionFindsTheInitialCameraFarFromTheTarget) {
-  const es::vision::Scene scene = es::io::loadScene(kSource + "/scenes/room_textured.yaml");
-  const es::sim::Scenario sc = imagesScenario();
-  auto camera = es::app::makeRenderedFeatureCamera(sc, scene);
-  const es::vision::CameraModel K(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0],
-                                  sc.camera.image_size_px[1]);
-  for (const es::geometry::Pose2& p : {es::geometry::Pose2{7, -18, 9 * kDeg}, es::geometry::Pose2{-4, -14, 0}}) {
+/// The textured room's rendered camera and the intrinsics of imagesScenario(), for the hand-over's tests.
+struct TexturedRoomCamera {
+  es::sim::Scenario sc = imagesScenario();
+  es::vision::Scene scene = es::io::loadScene(kSource + "/scenes/room_textured.yaml");
+  std::unique_ptr<es::sim::FeatureCamera> camera = es::app::makeRenderedFeatureCamera(sc, scene);
+  es::vision::CameraModel K{sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0],
+                            sc.camera.image_size_px[1]};
+  es::vision::Correspondences matches(const es::geometry::Pose2& pose) {
     es::vision::Correspondences m;
     es::sim::FeatureFrameStats stats;
-    camera->match(p, m, stats);
+    camera->match(pose, m, stats);
+    return m;
+  }
+};
+
+TEST(RenderedPairs, TheReconstructionFindsTheInitialCameraFarFromTheTarget) {
+  TexturedRoomCamera room;
+  for (const es::geometry::Pose2& p : {es::geometry::Pose2{7, -18, 9 * kDeg}, es::geometry::Pose2{-4, -14, 0}}) {
+    const es::vision::Correspondences m = room.matches(p);
     for (std::uint64_t seed = 0; seed < 8; ++seed) {
       SCOPED_TRACE(testing::Message() << "pose (" << p.x << ", " << p.z << ", " << p.phi / kDeg << "), seed " << seed);
-      es::vision::ReconstructionOptions o;  // as the hand-over sets them (sim/resection_handover.cpp)
-      o.threshold_px = 0.75 * sc.epipoles.resection_threshold_px;
-      o.min_points = sc.epipoles.estimator.min_points;
-      o.seed = seed;
+      const es::vision::ReconstructionOptions o = es::sim::handoverReconstructionOptions(room.sc.epipoles, seed);
       es::vision::Reconstruction r;
-      ASSERT_TRUE(es::vision::reconstructPlanar(m, K, o, r).accepted());
+      ASSERT_TRUE(es::vision::reconstructPlanar(m, room.K, o, r).accepted());
       EXPECT_NEAR(std::atan2(r.initial.x, -r.initial.z), std::atan2(p.x, -p.z), 3 * kDeg);
       EXPECT_NEAR(r.initial.phi, p.phi, 2 * kDeg);
     }
@@ -186,25 +194,17 @@ TEST(RenderedPairs, TheReconstructionFindsTheInitialCameraFarFromTheTarget) {
 // had nothing to act on and held for good. Now least squares on the points the guess explains takes over. Bound:
 // 0.05 d0 and 1 deg (the reconstruction's own C0 is 1.8 deg off at this start; measured 0.006 d0, 0.15 deg).
 TEST(RenderedPairs, TheResectionFarFromTheTargetOnOneWall) {
-  const es::vision::Scene scene = es::io::loadScene(kSource + "/scenes/room_textured.yaml");
-  const es::sim::Scenario sc = imagesScenario();
-  auto camera = es::app::makeRenderedFeatureCamera(sc, scene);
-  const es::vision::CameraModel K(sc.camera.alphaX(), sc.camera.alphaY(), sc.camera.image_size_px[0],
-                                  sc.camera.image_size_px[1]);
+  TexturedRoomCamera room;
+  const es::vision::CameraModel& K = room.K;
   const es::geometry::Pose2 start{7, -18, 9 * kDeg}, held{7.2102, -19.1509, 36.05 * kDeg};
-  es::vision::Correspondences m0, m;
-  es::sim::FeatureFrameStats stats;
-  camera->match(start, m0, stats);
-  es::vision::ReconstructionOptions o;
-  o.threshold_px = 0.75 * sc.epipoles.resection_threshold_px;
   es::vision::Reconstruction r;
-  ASSERT_TRUE(es::vision::reconstructPlanar(m0, K, o, r).accepted());
-  camera->match(held, m, stats);
+  ASSERT_TRUE(es::vision::reconstructPlanar(room.matches(start), K,
+                                            es::sim::handoverReconstructionOptions(room.sc.epipoles, 0), r)
+                  .accepted());
+  const es::vision::Correspondences m = room.matches(held);
   const double d0 = std::hypot(start.x, start.z);
   es::geometry::Pose2 pose{held.x / d0, held.z / d0, held.phi};  // the guess: the true pose
-  es::vision::ResectionOptions ro;
-  ro.threshold_px = sc.epipoles.resection_threshold_px;
-  ro.max_rms_px = sc.epipoles.resection_max_rms_px;
+  const es::vision::ResectionOptions ro = es::sim::handoverResectionOptions(room.sc.epipoles);
   es::vision::PlanarResection resection;
   const es::vision::ResectionStats st = resection.resect(r, m.ids, m.current, K, ro, pose);
   ASSERT_TRUE(st.accepted()) << st.refusalReason() << ", " << st.inliers << " inliers of " << st.points;

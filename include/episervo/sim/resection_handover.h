@@ -34,6 +34,13 @@
 
 namespace episervo {
 namespace sim {
+/// The hand-over's options, from the scenario's `epipoles.*` keys: the reconstruction of the pair (initial, target)
+/// (its RANSAC seeded with \p seed) and the resection of each frame. The Sampson distance of a correspondence has
+/// the spread sigma of one coordinate; the reprojection error of a resected point near the goal carries the current
+/// and the target noise, sqrt(2) sigma per coordinate (a 2-D norm of RMS 2 sigma): 3/4 of the resection's threshold
+/// is the same number of sigmas.
+vision::ReconstructionOptions handoverReconstructionOptions(const EpipolesConfig& config, std::uint64_t seed);
+vision::ResectionOptions handoverResectionOptions(const EpipolesConfig& config);
 
 class ResectionHandover {
 public:
