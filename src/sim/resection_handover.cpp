@@ -34,6 +34,8 @@ ResectionHandover::ResectionHandover(const EpipolesConfig& config, const vision:
       third_view_(third_view) {
   growth_options_.views = config.resection_growth_views;
   growth_options_.threshold_px = config.resection_threshold_px;
+  refinement_options_.keyframes = config.resection_refine_keyframes;
+  refinement_options_.threshold_px = config.resection_threshold_px;
 }
 
 const vision::ReconstructionStats& ResectionHandover::initialize(const vision::Correspondences& frame0,
@@ -45,6 +47,7 @@ const vision::ReconstructionStats& ResectionHandover::initialize(const vision::C
   scene_.points.reserve(capacity);
   resection_.reserve(capacity);
   growth_.reset(growth_options_, capacity);
+  refinement_.reset(refinement_options_, frame0, capacity);
   pose_ = scene_.initial;
   record_ = HandoverRecord{};
   record_.pose = pose_;
@@ -70,6 +73,7 @@ bool ResectionHandover::update(const vision::Correspondences& frame, bool epipol
   record_.valid = true;
   pose_ = p;
   growth_.observe(p, frame, camera_, scene_);  // for the next frames
+  if (refinement_.observe(p, frame, camera_, scene_)) pose_ = p;  // the scene, C0 and this pose refined
   record_.pose = p;
   const double distance = std::hypot(p.x, p.z);  // [initial distances]
   if (!record_.active && (distance < handover_distance_ || epipolar_degenerate))

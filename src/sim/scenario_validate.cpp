@@ -12,6 +12,7 @@
 #include "episervo/sim/controllers.h"
 #include "episervo/sim/scenario.h"
 #include "episervo/vision/planar_reconstruction.h"
+#include "episervo/vision/scene_refinement.h"
 
 namespace episervo {
 namespace sim {
@@ -96,6 +97,10 @@ void EpipolesConfig::validate() const {
     throw ConfigError(&resection_growth_views, "EpipolesConfig::resection_growth_views",
                       "expected an integer in [0, " + std::to_string(vision::ReconstructionGrowth::kMaxViews) +
                           "], got " + std::to_string(resection_growth_views));
+  if (resection_refine_keyframes < 0 || resection_refine_keyframes > vision::SceneRefinement::kMaxKeyframes)
+    throw ConfigError(&resection_refine_keyframes, "EpipolesConfig::resection_refine_keyframes",
+                      "expected an integer in [0, " + std::to_string(vision::SceneRefinement::kMaxKeyframes) +
+                          "], got " + std::to_string(resection_refine_keyframes));
 }
 
 void ControllerConfig::validate() const {

@@ -20,6 +20,7 @@ target_sources(episervo_vision PRIVATE
   estimators/planar.cpp
   planar_fundamental.cpp
   planar_reconstruction.cpp
+  scene_refinement.cpp
   estimators/opencv_glue.cpp
   features.cpp)
 # The estimator's internal headers (two_view.h, decisions.h, estimators/*.h) by their bare names: the layer

@@ -209,6 +209,7 @@ const FileCase kScenarioFiles[] = {
   {"handover_distance_zero.yaml",       3, "epipoles.handover_distance", "expected a number in (0, 1], got 0"},
   {"resection_threshold_zero.yaml",     3, "epipoles.resection_threshold_px", "expected a number > 0, got 0"},
   {"resection_growth_views_too_many.yaml", 3, "epipoles.resection_growth_views", "expected an integer in [0, 16], got 17"},
+  {"resection_refine_keyframes_too_many.yaml", 3, "epipoles.resection_refine_keyframes", "expected an integer in [0, 16], got 17"},
   {"filter_tau_negative.yaml",          3, "epipoles.filter_tau_s",   "expected a number >= 0, got -0.3"},
   // image size and pixel size
   {"image_size_zero.yaml",              3, "camera.image_size_px",    "expected [width, height] both > 0, got [640, 0]"},

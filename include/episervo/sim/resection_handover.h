@@ -31,6 +31,7 @@
 #include "episervo/sim/step_record.h"
 #include "episervo/vision/camera.h"
 #include "episervo/vision/planar_reconstruction.h"
+#include "episervo/vision/scene_refinement.h"
 
 namespace episervo {
 namespace sim {
@@ -87,6 +88,8 @@ private:
   vision::PlanarResection resection_;
   vision::GrowthOptions growth_options_;
   vision::ReconstructionGrowth growth_;  ///< landmarks added to scene_ from resected frames
+  vision::RefinementOptions refinement_options_;
+  vision::SceneRefinement refinement_;  ///< bundle adjustment of scene_ over keyframes of the path
   geometry::Pose2 pose_;  ///< last accepted resected pose (C0 after initialize())
   HandoverRecord record_;
 };

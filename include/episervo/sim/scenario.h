@@ -73,6 +73,9 @@ struct EpipolesConfig {
   /// Grow the hand-over's scene from resected frames (vision::ReconstructionGrowth): a landmark not reconstructed from
   /// (initial, target) is triangulated after this many observations; 0: off; in [0, 16].
   int resection_growth_views = 8;
+  /// Bundle-adjust the hand-over's scene over this many keyframes of the path (vision::SceneRefinement); 0: off; in
+  /// [0, 16].
+  int resection_refine_keyframes = 16;
   double resection_max_rms_px = 3.0;    ///< refuse a resection whose inliers' RMS reprojection error exceeds this [px], > 0
   /// Time constant of the first-order filter of the measured epipoles' bearings (sim/epipole_filter.h) [s];
   /// 0: off (the epipoles as measured), >= 0.

@@ -31,6 +31,7 @@ epipoles:
   handover_distance: 0.3
   resection_threshold_px: 5
   resection_growth_views: 6
+  resection_refine_keyframes: 12
   resection_max_rms_px: 3.5
   filter_tau_s: 0.25
 controller:

@@ -114,6 +114,7 @@ void expectSameScenario(const sim::Scenario& a, const sim::Scenario& b) {
   EXPECT_EQ(a.epipoles.handover_distance, b.epipoles.handover_distance);
   EXPECT_EQ(a.epipoles.resection_threshold_px, b.epipoles.resection_threshold_px);
   EXPECT_EQ(a.epipoles.resection_growth_views, b.epipoles.resection_growth_views);
+  EXPECT_EQ(a.epipoles.resection_refine_keyframes, b.epipoles.resection_refine_keyframes);
   EXPECT_EQ(a.epipoles.resection_max_rms_px, b.epipoles.resection_max_rms_px);
   EXPECT_EQ(a.epipoles.filter_tau_s, b.epipoles.filter_tau_s);
   EXPECT_EQ(a.sim.converged_x_m, b.sim.converged_x_m);
@@ -391,7 +392,7 @@ TEST(KeyDocs, EveryFieldHasOneDocumentedKey) {
   const std::vector<io::KeyDoc> docs = io::scenarioKeyDocs();
   // name, scene + robot 6 + camera 6 + epipoles 17 + controller 41 (3 of them pbvs, 4 ibvs, 5 two_step) + sim 8 +
   // output 5 + faults 11 + features 3
-  EXPECT_EQ(docs.size(), 99u);
+  EXPECT_EQ(docs.size(), 100u);
   std::set<std::string> names;
   for (const auto& doc : docs) {
     EXPECT_TRUE(names.insert(doc.name).second) << "duplicate " << doc.name;

@@ -3,15 +3,15 @@
 // refusals.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include <Eigen/LU>
-
 #include "episervo/common/random.h"
 #include "episervo/geometry/epipoles.h"
 #include "episervo/vision/planar_reconstruction.h"
+#include "episervo/vision/scene_refinement.h"
 #include "scene_landmarks.h"
 #include "vision_fixtures.h"
 
@@ -320,6 +320,10 @@ struct GrowthRun {
   std::size_t initial = 0, final = 0;  // reconstructed landmarks
   eg::Pose2 goal;                      // resected at the goal [initial distances]
   bool goal_accepted = false;
+  eg::Pose2 behind;  // resected 1 m behind the target on its axis, at (0, -1 m, 0), where step 1 leaves the robot
+  bool behind_accepted = false;
+  eg::Pose2 c0;              // C0 as the scene ends [initial distances]
+  int refinements = 0;       // bundle adjustments run (keyframes > 0)
   double worst_point = 0.0;  // largest relative depth error of an added point (see growAlongPath)
 };
 
@@ -327,7 +331,7 @@ struct GrowthRun {
 /// frame the resection (warm start) and, with \p views > 0, the growth; finally the resection at the goal. sigma and
 /// outliers on every image (the target's drawn once).
 GrowthRun growAlongPath(const eg::Pose2& start, int views, double sigma, double outliers, std::uint64_t seed,
-                        int frames = 240) {
+                        int frames = 240, int keyframes = 0) {
   const ev::Scene scene = roomScene();
   const ev::CameraModel cam = ev::testing::paperCamera();
   const double d0 = std::hypot(start.x, start.z);
@@ -354,12 +358,20 @@ GrowthRun growAlongPath(const eg::Pose2& start, int views, double sigma, double 
   go.views = views;
   ev::ReconstructionGrowth growth;
   growth.reset(go);
+  ev::RefinementOptions bo;
+  bo.keyframes = keyframes;
+  ev::SceneRefinement refinement;
+  refinement.reset(bo, m, target.ids.size());
   ev::PlanarResection resection;
   eg::Pose2 p = rec.initial;
   for (int k = 1; k <= frames; ++k) {
     frameAt(onPath(start, 1.0 - static_cast<double>(k) / frames), m);
-    if (resection.resect(rec, m.ids, m.current, cam, {}, p).accepted()) growth.observe(p, m, cam, rec);
+    if (!resection.resect(rec, m.ids, m.current, cam, {}, p).accepted()) continue;
+    growth.observe(p, m, cam, rec);
+    refinement.observe(p, m, cam, rec);
   }
+  out.refinements = refinement.stats().refinements;
+  out.c0 = rec.initial;
   out.final = rec.size();
   EXPECT_EQ(growth.added(), out.final - out.initial);
   EXPECT_TRUE(std::is_sorted(rec.ids.begin(), rec.ids.end()));
@@ -383,6 +395,9 @@ GrowthRun growAlongPath(const eg::Pose2& start, int views, double sigma, double 
   frameAt(eg::Pose2{}, m);
   out.goal_accepted = resection.resect(rec, m.ids, m.current, cam, {}, p).accepted();
   out.goal = p;
+  frameAt(eg::Pose2{0.0, -1.0, 0.0}, m);
+  out.behind_accepted = resection.resect(rec, m.ids, m.current, cam, {}, p).accepted();
+  out.behind = p;
   return out;
 }
 
@@ -490,4 +505,100 @@ TEST(ReconstructionGrowth, OptionsAreValidated) {
   bad = ev::GrowthOptions{};
   bad.min_angle_rad = -0.1;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+// The bundle adjustment of the hand-over's scene over keyframes of the path (vision/scene_refinement.h).
+
+// Noise-free: the refinement starts at the optimum (cost 0) and leaves the scene, C0 and the keyframes exact.
+TEST(SceneRefinement, NoiseFreeKeepsTheSceneExact) {
+  const eg::Pose2 start = kStarts[0];
+  const double d0 = std::hypot(start.x, start.z);
+  const GrowthRun on = growAlongPath(start, 8, 0.0, 0.0, 1, 240, ev::SceneRefinement::kMaxKeyframes);
+  EXPECT_GE(on.refinements, 10) << "keyframes down the path";
+  EXPECT_LE(on.worst_point, 1e-9);
+  EXPECT_NEAR(on.c0.x, start.x / d0, 1e-9);
+  EXPECT_NEAR(on.c0.z, start.z / d0, 1e-9);
+  EXPECT_NEAR(on.c0.phi, start.phi, 1e-9);
+  ASSERT_TRUE(on.goal_accepted && on.behind_accepted);
+  EXPECT_LE(std::hypot(on.goal.x, on.goal.z), 1e-9);
+  EXPECT_LE(std::hypot(on.behind.x, on.behind.z + 1.0 / d0), 1e-9);
+}
+
+// sigma = 1 px, the four noise starts of the README (the Fig. 2 poses and (-7, -20, -12 deg)), 10 runs each on the same
+// images with and without the refinement. The scene from (initial, target) carries those two images' noise for the
+// whole run; the path's keyframes average the initial image's share down, so that the camera is resected nearer the
+// truth away from the goal: 1 m behind it on the axis, where step 1 alone leaves the robot (bound: the RMS lateral
+// error shrinks by at least 15 %; measured 22 %), and C0's heading (no worse). At the goal itself the resection is
+// already at its floor, the current and the target image's noise through the same points: sqrt(2) x the Cramer-Rao
+// spread of one image with the true landmarks (0.52 cm); no other view can replace the target image, which defines the
+// goal. Bound there: within 25 % of that floor with the refinement, and no worse than 10 % above the run without it.
+TEST(SceneRefinement, UnderOnePixelNoiseTheServosEndsAreResectedMoreAccurately) {
+  double goal_off = 0.0, goal_on = 0.0, behind_off = 0.0, behind_on = 0.0, c0_off = 0.0, c0_on = 0.0;
+  int runs = 0;
+  for (const eg::Pose2& start : kStarts) {
+    const double d0 = std::hypot(start.x, start.z);
+    for (int t = 0; t < 10; ++t, ++runs) {
+      const std::uint64_t seed = 500 + static_cast<std::uint64_t>(t);
+      const GrowthRun off = growAlongPath(start, 8, 1.0, 0.0, seed, 240, 0);
+      const GrowthRun on = growAlongPath(start, 8, 1.0, 0.0, seed, 240, ev::SceneRefinement::kMaxKeyframes);
+      ASSERT_TRUE(off.goal_accepted && on.goal_accepted && off.behind_accepted && on.behind_accepted) << t;
+      EXPECT_GE(on.refinements, 10);
+      goal_off += std::pow(off.goal.x * d0, 2);
+      goal_on += std::pow(on.goal.x * d0, 2);
+      behind_off += std::pow(off.behind.x * d0, 2);
+      behind_on += std::pow(on.behind.x * d0, 2);
+      c0_off += std::pow(off.c0.phi - start.phi, 2);
+      c0_on += std::pow(on.c0.phi - start.phi, 2);
+    }
+  }
+  const ev::Scene scene = roomScene();
+  ev::ImagePoints seen;
+  ev::projectLandmarks(scene, eg::Pose2{}, ev::testing::paperCamera(), seen);
+  const double floor = std::sqrt(2.0) * cramerRao(scene, seen.ids, eg::Pose2{})(0);
+  auto rms = [runs](double sum) { return std::sqrt(sum / runs); };
+  std::printf(
+      "sigma = 1 px, %d runs: RMS x 1 m behind the goal %.2f -> %.2f cm, at the goal %.2f -> %.2f cm (floor %.2f cm); "
+      "C0's heading %.3f -> %.3f deg\n",
+      runs, 100 * rms(behind_off), 100 * rms(behind_on), 100 * rms(goal_off), 100 * rms(goal_on), 100 * floor,
+      rms(c0_off) / kDeg, rms(c0_on) / kDeg);
+  EXPECT_LE(rms(behind_on), 0.85 * rms(behind_off));
+  EXPECT_LE(rms(goal_on), 1.25 * floor);
+  EXPECT_LE(rms(goal_on), 1.1 * rms(goal_off));
+  EXPECT_LE(rms(c0_on), rms(c0_off));
+}
+
+// 20 % outliers in every current image and 1 px noise: an outlier in a keyframe is more than the gate (4 px) from its
+// point's reprojection and stays out of the adjustment; the scene is not pulled away. Bound: the goal's RMS lateral
+// error no worse than without the refinement (5 runs).
+TEST(SceneRefinement, OutliersStayOutOfTheAdjustment) {
+  const eg::Pose2 start = kStarts[2];
+  const double d0 = std::hypot(start.x, start.z);
+  double off2 = 0.0, on2 = 0.0;
+  for (int t = 0; t < 5; ++t) {
+    const std::uint64_t seed = 700 + static_cast<std::uint64_t>(t);
+    const GrowthRun off = growAlongPath(start, 8, 1.0, 0.2, seed, 240, 0);
+    const GrowthRun on = growAlongPath(start, 8, 1.0, 0.2, seed, 240, ev::SceneRefinement::kMaxKeyframes);
+    ASSERT_TRUE(off.goal_accepted && on.goal_accepted) << t;
+    off2 += std::pow(off.goal.x * d0, 2);
+    on2 += std::pow(on.goal.x * d0, 2);
+  }
+  std::printf("20 %% outliers, sigma = 1 px: RMS x at the goal %.2f -> %.2f cm\n", 100 * std::sqrt(off2 / 5),
+              100 * std::sqrt(on2 / 5));
+  EXPECT_LE(on2, off2);
+}
+
+TEST(SceneRefinement, OptionsAreValidated) {
+  ev::RefinementOptions bad;
+  bad.keyframes = ev::SceneRefinement::kMaxKeyframes + 1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = ev::RefinementOptions{};
+  bad.min_spacing = -0.1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = ev::RefinementOptions{};
+  bad.threshold_px = 0.0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = ev::RefinementOptions{};
+  bad.iterations = 0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  EXPECT_THROW(ev::SceneRefinement().reset(bad, ev::Correspondences{}, 0), std::invalid_argument);
 }
