@@ -5,9 +5,11 @@
 # hand-over, no depth correction) 2/100 reached |x| <= 3 cm, |phi| <= 0.5 deg (71/100 noise-free).
 #   episervo sweep config/sweeps/room_handover_s1.yaml -j 2      # -> out/room_handover_s1/
 # Step 2 runs on the resected pose (depth and lateral aim, controller.depth_lateral_distance_m); the
-# hand-over's scene grows on the way in (epipoles.resection_growth_views, 8 by default).
-# Measured 2026-12-24: 92/100 within the bounds, all 89 starts that see >= 20 landmarks at t = 0
-# (with epipoles.resection_growth_views = 0: 82/100, 81/89; main a5f1f06 before step 2 on the resected
+# hand-over's scene grows on the way in (epipoles.resection_growth_views, 8 by default) and is
+# bundle-adjusted over keyframes of the path (epipoles.resection_refine_keyframes, 16 by default).
+# Measured 2026-12-24: 93/100 within the bounds, all 89 starts that see >= 20 landmarks at t = 0, worst
+# |x| 2.25 cm (without the bundle adjustment: 92/100, 89/89, 2.93 cm; with
+# epipoles.resection_growth_views = 0 as well: 82/100, 81/89; main a5f1f06 before step 2 on the resected
 # pose: 68/100, 67/89). Results and the misses' causes: README, "Noise on the room".
 name: room_handover_s1
 base: ../scenarios/analytic.yaml

@@ -132,7 +132,8 @@ TEST(EstimatedNoise, TwentyPercentOutliersWithARobustEstimator) {
 // The shipped noise scenarios on the room (planar estimators, the hand-over with its scene growth; README, "Noise on
 // the room"), seeds 1-10: every run within its file's bounds (3 cm, 0.5 deg, and for the two with step 2 |z| <= 15 cm
 // and at most 3 cm past the target), the commands finite and within the limits, no refused frame acted on. Measured
-// worst |x|: fig6_noise 2.74 cm, depth_correction_noise 1.61 cm, outliers_demo 2.41 cm.
+// worst |x| (with the scene's bundle adjustment): fig6_noise 2.64 cm, depth_correction_noise 2.26 cm, outliers_demo
+// 1.93 cm, each at seed 4, whose target image itself places the goal 1.46 cm off the axis (README, Noise on the room).
 class RoomNoiseScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RoomNoiseScenario, EverySeedWithinTheFilesBounds) {
