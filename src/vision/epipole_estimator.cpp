@@ -117,6 +117,7 @@ public:
     next_.reserve(n);
     mask_.reserve(n);
     decisions_->reserve(n);
+    model_->reserve(n);
   }
 
   EstimatorStats estimate(const Correspondences& matches, const CameraModel& camera, EpipoleEstimate& out) {

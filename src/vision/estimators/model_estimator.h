@@ -53,6 +53,10 @@ public:
 
   /// True for robust methods: options.refit_threshold_px then re-classifies all the points.
   virtual bool reclassifies() const { return false; }
+
+  /// Sizes the method's own buffers for up to \p n points, so that fit() and refine() allocate nothing
+  /// afterwards (EpipoleEstimator::reserve()). The default: nothing to size.
+  virtual void reserve(std::size_t /*n*/) {}
 };
 
 /// A method's factory; \p options are valid (EstimatorOptions::validate) and outlive the method.

@@ -27,6 +27,15 @@ public:
 
   bool refinedIsLinear() const override { return false; }
 
+  void reserve(std::size_t n) override {
+    current_.reserve(n);
+    target_.reserve(n);
+    workspace_.inliers.reserve(n);
+    workspace_.candidate.reserve(n);
+    workspace_.front.reserve(n);
+    workspace_.weights.reserve(n);
+  }
+
 protected:
   /// The pairs centred on the camera's principal point, in this method's buffers.
   PlanarPoints centre(const PointPairs& points, const CameraModel& camera) {

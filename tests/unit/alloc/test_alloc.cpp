@@ -455,13 +455,15 @@ TEST(Allocations, RunAllocationsDoNotGrowWithTheDuration) {
 
 // Estimated epipoles: a whole run after its first frame (taken when the Simulation is built) allocates
 // nothing: the projection (R p + t, no vpPoint), the matching, the noise, the estimator (fm_8point and
-// the fast decisions) and the sensor's buffers all reuse storage sized for the scene. Four shipped
+// the fast decisions) and the sensor's buffers all reuse storage sized for the scene. Six shipped
 // cases: fig2_a on the room (66 landmarks seen) with sigma = 1 px, 120 s (3601 frames, ending on
 // degenerate frames and `stop`); fig6_noise_cloud (the cloud, ~120 points, its rotation-only frames);
 // depth_correction_noise_cloud (the third view: a second estimate per frame); and fig6_noise (the room, the planar
 // estimator and the hand-over: a resection every frame and the scene growing, in buffers reserved for the target
-// image's points; before they were reserved, 25 allocations in 4201 frames). On failure the allocation sites are
-// printed (innermost episervo-side caller, with an example stack).
+// image's points; before they were reserved, 25 allocations in 4201 frames); outliers_demo (20 % outliers,
+// planar_ransac on both pairs, step 2: before the method's buffers were reserved, 20 allocations in 4201 frames as the
+// third view's matches grew); and the default scenario (planar_ransac, the hand-over with its bundle adjustment, the
+// filter). On failure the allocation sites are printed (innermost episervo-side caller, with an example stack).
 struct EstimatedCase {
   const char* scenario;
   std::vector<std::string> overrides;
@@ -506,7 +508,8 @@ INSTANTIATE_TEST_SUITE_P(
                                      "scene=" + std::string(EPISERVO_SOURCE_DIR) + "/scenes/default.yaml",
                                      "camera.noise_px=1"}},
                       EstimatedCase{"fig6_noise_cloud.yaml", {}},
-                      EstimatedCase{"depth_correction_noise_cloud.yaml", {}}, EstimatedCase{"fig6_noise.yaml", {}}),
+                      EstimatedCase{"depth_correction_noise_cloud.yaml", {}}, EstimatedCase{"fig6_noise.yaml", {}},
+                      EstimatedCase{"outliers_demo.yaml", {}}, EstimatedCase{"default.yaml", {}}),
     [](const ::testing::TestParamInfo<EstimatedCase>& info) {
       const std::string file = info.param.scenario;
       return file.substr(0, file.find('.'));
