@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -303,7 +304,11 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
     for (int k = 0; k < K; ++k)
       trial_pose_[static_cast<std::size_t>(k)] = keyframe_pose_[static_cast<std::size_t>(k)] + dc.segment<3>(2 + 3 * k);
     const double b = beta + dc(0), f0 = phi0 + dc(1);
-    const double trial = trialCost(b, f0);
+    // A point whose normal equations were singular would be non-finite (its residuals then count as the gate's
+    // penalty, finite): such a step is refused outright.
+    bool finite_step = true;
+    for (std::size_t j = 0; j < N && finite_step; ++j) finite_step = trial_points_[j].allFinite();
+    const double trial = finite_step ? trialCost(b, f0) : std::numeric_limits<double>::infinity();
     if (std::isfinite(trial) && trial < cost) {
       cost = trial;
       beta = b;
