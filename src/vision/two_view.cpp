@@ -460,9 +460,10 @@ DltDepths dltDepths(const Eigen::Vector3d& fc, const Eigen::Vector3d& ft, const 
   const Eigen::Matrix4d M = A.transpose() * A;
   Eigen::Vector4d X = start.normalized();
   bool settled = smallestEigenvector4(M, X);
-  const Eigen::LLT<Eigen::Matrix4d> llt(M);
-  if (!settled && llt.info() == Eigen::Success) {
-    for (int k = 0; k < 8 && !settled; ++k) {
+  if (!settled) {  // from the start again, Cholesky once
+    X = start.normalized();
+    const Eigen::LLT<Eigen::Matrix4d> llt(M);
+    for (int k = 0; k < 8 && !settled && llt.info() == Eigen::Success; ++k) {
       Eigen::Vector4d next = llt.solve(X);
       next.normalize();
       if (next.dot(X) < 0.0) next = -next;
