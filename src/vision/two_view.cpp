@@ -433,6 +433,18 @@ bool leastSquaresHomography(const PointPairs& pairs, HomographyBuffers& buffers,
 // ---------------------------------------------------------------------------------------------
 // Cheirality (cv::recoverPose without triangulating every point).
 
+Eigen::Matrix4d triangulationNormalMatrix(const Eigen::Vector3d& fc, const Eigen::Vector3d& ft,
+                                          const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+  Eigen::Matrix4d A;
+  A.row(0) << -1.0, 0.0, fc.x(), 0.0;
+  A.row(1) << 0.0, -1.0, fc.y(), 0.0;
+  A.block<1, 3>(2, 0) = ft.x() * R.row(2) - R.row(0);
+  A(2, 3) = ft.x() * t.z() - t.x();
+  A.block<1, 3>(3, 0) = ft.y() * R.row(2) - R.row(1);
+  A(3, 3) = ft.y() * t.z() - t.y();
+  return A.transpose() * A;
+}
+
 namespace {
 
 /// The pair's depths, as cv::recoverPose computes them: OpenCV triangulates by the linear (DLT)
@@ -450,14 +462,7 @@ struct DltDepths {
 
 DltDepths dltDepths(const Eigen::Vector3d& fc, const Eigen::Vector3d& ft, const Eigen::Matrix3d& R,
                     const Eigen::Vector3d& t, const Eigen::Vector4d& start) {
-  Eigen::Matrix4d A;
-  A.row(0) << -1.0, 0.0, fc.x(), 0.0;
-  A.row(1) << 0.0, -1.0, fc.y(), 0.0;
-  A.block<1, 3>(2, 0) = ft.x() * R.row(2) - R.row(0);
-  A(2, 3) = ft.x() * t.z() - t.x();
-  A.block<1, 3>(3, 0) = ft.y() * R.row(2) - R.row(1);
-  A(3, 3) = ft.y() * t.z() - t.y();
-  const Eigen::Matrix4d M = A.transpose() * A;
+  const Eigen::Matrix4d M = triangulationNormalMatrix(fc, ft, R, t);
   Eigen::Vector4d X = start.normalized();
   bool settled = smallestEigenvector4(M, X);
   if (!settled) {  // from the start again, Cholesky once

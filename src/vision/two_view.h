@@ -75,6 +75,13 @@ bool leastSquaresHomography(const PointPairs& pairs, HomographyBuffers& buffers,
 bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H);
 
+/// The normal matrix M = A^T A of OpenCV's linear triangulation (the DLT) of one pair: A X = 0 holds the
+/// equations x (P_3 X) - P_1 X = 0, y (P_3 X) - P_2 X = 0 of the current camera P = [I 0] at its
+/// normalised point \p fc and of the target camera [R t] at \p ft (z = 1); X = (p, w) is the smallest
+/// eigenvector of M.
+Eigen::Matrix4d triangulationNormalMatrix(const Eigen::Vector3d& fc, const Eigen::Vector3d& ft,
+                                          const Eigen::Matrix3d& R, const Eigen::Vector3d& t);
+
 /// A relative pose from an essential matrix: X_t = R X_c + t, |t| = 1.
 struct RelativePose {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cfloat>
 #include <cmath>
 
@@ -13,10 +14,9 @@ namespace tv = episervo::vision::two_view;
 
 namespace {
 
-/// The 4x4 normal matrix M = A^T A of OpenCV's linear triangulation as the cheirality builds it
-/// (two_view.cpp, dltDepths): a landmark at depth \p depth [baselines] seen from the current camera
-/// [I 0] and the target camera [R t], the rays' normalised coordinates perturbed by \p noise (the
-/// image noise over the focal length), \p bearing rad off the optical axis.
+/// The 4x4 normal matrix of OpenCV's linear triangulation as the cheirality builds it: a landmark at depth \p depth
+/// [baselines] seen from the current camera [I 0] and the target camera [R t], the rays' normalised coordinates
+/// perturbed by \p noise (the image noise over the focal length), \p bearing rad off the optical axis.
 Eigen::Matrix4d triangulationMatrix(double depth, double angle, double noise, double bearing,
                                     episervo::common::Random& rng) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -26,14 +26,7 @@ Eigen::Matrix4d triangulationMatrix(double depth, double angle, double noise, do
   const Eigen::Vector3d Xt = R * X + t;
   const Eigen::Vector3d fc(X.x() / X.z() + noise * rng.normal(), X.y() / X.z() + noise * rng.normal(), 1.0);
   const Eigen::Vector3d ft(Xt.x() / Xt.z() + noise * rng.normal(), Xt.y() / Xt.z() + noise * rng.normal(), 1.0);
-  Eigen::Matrix4d A;
-  A.row(0) << -1.0, 0.0, fc.x(), 0.0;
-  A.row(1) << 0.0, -1.0, fc.y(), 0.0;
-  A.block<1, 3>(2, 0) = ft.x() * R.row(2) - R.row(0);
-  A(2, 3) = ft.x() * t.z() - t.x();
-  A.block<1, 3>(3, 0) = ft.y() * R.row(2) - R.row(1);
-  A(3, 3) = ft.y() * t.z() - t.y();
-  return A.transpose() * A;
+  return tv::triangulationNormalMatrix(fc, ft, R, t);
 }
 
 /// Distance between two unit vectors up to their sign.
