@@ -16,8 +16,8 @@ namespace two_view {
 namespace {
 
 constexpr std::size_t kMinPointsF = 8;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMinPointsH = 4;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -451,10 +451,11 @@ namespace {
 /// method, the right singular vector X = (p, w) of the smallest singular value of the 4x4 matrix A
 /// of the equations x (P_3 X) - P_1 X = 0, y (P_3 X) - P_2 X = 0 of both cameras (P = [I 0] for the
 /// current camera, [R t] for the target camera); it is the eigenvector of the smallest eigenvalue
-/// of M = A^T A, found here from its secular equation (smallestEigenvector4: 3x3 solves, 98 % of the
-/// pairs of the estimated fig2_a run at sigma = 1 px), else by inverse iteration (Cholesky of M, once)
-/// from \p start, with the eigen solver as the last fallback when that does not settle either. In front of the current
-/// camera when p_z w > 0; the depths are p_z / w and (R p / w + t)_z.
+/// of M = A^T A (triangulationNormalMatrix), found here from its secular equation
+/// (smallestEigenvector4: 3x3 solves; 98 % of the pairs of the estimated fig2_a run at sigma = 1 px),
+/// else by inverse iteration (Cholesky of M, once) from \p start, with the eigen solver as the last
+/// fallback when that does not settle either. In front of the current camera when p_z w > 0; the
+/// depths are p_z / w and (R p / w + t)_z.
 struct DltDepths {
   double zw;  ///< p_z w: > 0 in front of the current camera for (R, t), < 0 for (R, -t)
   double current, target;

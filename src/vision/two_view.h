@@ -26,12 +26,14 @@ struct PointPairs {
 
 /// The unit eigenvector x = (p, w) of the smallest eigenvalue lambda of a symmetric positive
 /// semi-definite 4x4 matrix M = [M3 m; m^T mu], from its secular equation: M x = lambda x gives
-/// p = -(M3 - lambda I)^-1 m w and f(lambda) = mu - lambda - m^T (M3 - lambda I)^-1 m = 0, whose only root
-/// below the spectrum of M3 is lambda (interlacing; f decreases from +inf there). Newton on f from
-/// lambda = 0 (f' = -(1 + |p|^2) for w = 1; 3x3 solves only) until the step is rounding, at most 12
-/// steps. False (use an eigen solver) when it does not settle, or an iterate leaves the region
-/// where M3 - lambda I is positive definite (lambda nears M3's spectrum: x with w ~ 0, a point at
-/// infinity). x is oriented with w > 0.
+/// p = -(M3 - lambda I)^-1 m w and f(lambda) = mu - lambda - m^T (M3 - lambda I)^-1 m = 0, whose only
+/// root below the spectrum of M3 is lambda (interlacing; f decreases from +inf to -inf there). Newton
+/// on f from lambda = 0 (f' = -(1 + |p|^2) for w = 1; closed-form 3x3 solves, which also test that
+/// M3 - lambda I is positive definite), bisecting when a step leaves the bracket of the root, until
+/// the step is rounding, at most 24 steps. x = (p, 1) / |(p, 1)| then has M x - lambda x = (0, f w):
+/// accepted if its residual |M x - (x.M x) x| is below 1e-14 trace M (an eigenvector to rounding).
+/// False (x unusable: use an eigen solver) otherwise: no settling, M3 not positive definite, or p
+/// without its digits (lambda near M3's spectrum: w ~ 0, a point at infinity). x (out) has w > 0.
 bool smallestEigenvector4(const Eigen::Matrix4d& M, Eigen::Vector4d& x);
 
 /// Hartley's normalising similarity of n points: centroid to the origin, mean distance sqrt(2).
