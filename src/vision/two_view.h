@@ -24,6 +24,18 @@ struct PointPairs {
   std::size_t size = 0;
 };
 
+/// The unit eigenvector x = (p, w) of the smallest eigenvalue lambda of a symmetric positive
+/// semi-definite 4x4 matrix M = [M3 m; m^T mu], from its secular equation: M x = lambda x gives
+/// p = -(M3 - lambda I)^-1 m w and f(lambda) = mu - lambda - m^T (M3 - lambda I)^-1 m = 0, whose only
+/// root below the spectrum of M3 is lambda (interlacing; f decreases from +inf to -inf there). Newton
+/// on f from lambda = 0 (f' = -(1 + |p|^2) for w = 1; closed-form 3x3 solves, which also test that
+/// M3 - lambda I is positive definite), bisecting when a step leaves the bracket of the root, until
+/// the step is rounding, at most 24 steps. x = (p, 1) / |(p, 1)| then has M x - lambda x = (0, f w):
+/// accepted if its residual |M x - (x.M x) x| is below 1e-14 trace M (an eigenvector to rounding).
+/// False (x unusable: use an eigen solver) otherwise: no settling, M3 not positive definite, or p
+/// without its digits (lambda near M3's spectrum: w ~ 0, a point at infinity). x (out) has w > 0.
+bool smallestEigenvector4(const Eigen::Matrix4d& M, Eigen::Vector4d& x);
+
 /// Hartley's normalising similarity of n points: centroid to the origin, mean distance sqrt(2).
 bool normalisingTransform(const Eigen::Vector2d* points, std::size_t n, Eigen::Matrix3d& T);
 
@@ -64,6 +76,13 @@ bool leastSquaresHomography(const PointPairs& pairs, HomographyBuffers& buffers,
 /// of \p buffers (H is overwritten).
 bool dltHomography(const PointPairs& pairs, HomographyBuffers& buffers, Eigen::Matrix3d& H);
 bool refineHomography(const HomographyBuffers& buffers, Eigen::Matrix3d& H);
+
+/// The normal matrix M = A^T A of OpenCV's linear triangulation (the DLT) of one pair: A X = 0 holds the
+/// equations x (P_3 X) - P_1 X = 0, y (P_3 X) - P_2 X = 0 of the current camera P = [I 0] at its
+/// normalised point \p fc and of the target camera [R t] at \p ft (z = 1); X = (p, w) is the smallest
+/// eigenvector of M.
+Eigen::Matrix4d triangulationNormalMatrix(const Eigen::Vector3d& fc, const Eigen::Vector3d& ft,
+                                          const Eigen::Matrix3d& R, const Eigen::Vector3d& t);
 
 /// A relative pose from an essential matrix: X_t = R X_c + t, |t| = 1.
 struct RelativePose {
