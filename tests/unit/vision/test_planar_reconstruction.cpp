@@ -587,6 +587,54 @@ TEST(SceneRefinement, OutliersStayOutOfTheAdjustment) {
   EXPECT_LE(on2, off2);
 }
 
+// The adjustment's Jacobians and its gauge: noise-free images along the path, the cameras given at their true poses,
+// but the scene perturbed (every point moved by up to 2 % of its distance, C0's heading by 0.5 deg and its direction
+// by 0.3 deg). With the target at the origin and |C0| = 1 the optimum is the truth, unique; Levenberg-Marquardt with
+// exact Jacobians brings every point and C0 back to it (64 iterations over the 16 refinements). Bound: 1e-7 of d0
+// for the points, 1e-8 rad for C0's heading (measured: see the printout).
+TEST(SceneRefinement, RestoresAPerturbedSceneToTheTruth) {
+  const ev::Scene scene = roomScene();
+  const ev::CameraModel cam = ev::testing::paperCamera();
+  const eg::Pose2 start = kStarts[1];
+  const double d0 = std::hypot(start.x, start.z);
+  ev::ImagePoints target;
+  ev::projectLandmarks(scene, eg::Pose2{}, cam, target);
+  auto frameAt = [&](const eg::Pose2& pose, ev::Correspondences& m) {
+    ev::ImagePoints current;
+    ev::projectLandmarks(scene, pose, cam, current);
+    ev::matchCorrespondences(current, target, m);
+  };
+  ev::Correspondences m;
+  frameAt(start, m);
+  ev::Reconstruction rec;
+  ASSERT_TRUE(ev::reconstructPlanar(m, cam, {}, rec).accepted());
+  ec::Random rng(11, 0);
+  for (auto& X : rec.points) X *= 1.0 + rng.uniform(-0.02, 0.02);
+  const double beta = std::atan2(rec.initial.z, rec.initial.x) + 0.3 * kDeg;
+  rec.initial = eg::Pose2{std::cos(beta), std::sin(beta), rec.initial.phi + 0.5 * kDeg};
+  ev::SceneRefinement refinement;
+  refinement.reset({}, m, target.ids.size());
+  for (int k = 1; k <= 240; ++k) {
+    const eg::Pose2 truth = onPath(start, 1.0 - static_cast<double>(k) / 240);
+    frameAt(truth, m);
+    eg::Pose2 p = scaled(truth, d0);
+    refinement.observe(p, m, cam, rec);
+  }
+  double worst = 0.0;
+  for (std::size_t j = 0; j < rec.size(); ++j) {
+    const auto& P = scene.landmarks[static_cast<std::size_t>(rec.ids[j])].position;
+    worst = std::max(worst, (rec.points[j] - Eigen::Vector3d(P[0], P[1], P[2]) / d0).norm());
+  }
+  std::printf("perturbed scene after %d refinements: worst point %.2e d0, C0 heading %.2e rad, RMS %.2e px\n",
+              refinement.stats().refinements, worst, std::fabs(rec.initial.phi - start.phi),
+              refinement.stats().rms_after_px);
+  EXPECT_EQ(refinement.stats().refinements, ev::SceneRefinement::kMaxKeyframes);
+  EXPECT_LE(worst, 1e-7);
+  EXPECT_NEAR(rec.initial.phi, start.phi, 1e-8);
+  EXPECT_NEAR(rec.initial.x, start.x / d0, 1e-8);
+  EXPECT_NEAR(rec.initial.z, start.z / d0, 1e-8);
+}
+
 TEST(SceneRefinement, OptionsAreValidated) {
   ev::RefinementOptions bad;
   bad.keyframes = ev::SceneRefinement::kMaxKeyframes + 1;
