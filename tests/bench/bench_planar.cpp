@@ -21,6 +21,7 @@
 #include "episervo/vision/epipole_estimator.h"
 #include "episervo/vision/planar_fundamental.h"
 #include "episervo/vision/planar_reconstruction.h"
+#include "episervo/vision/scene_refinement.h"
 
 namespace ev = episervo::vision;
 namespace eg = episervo::geometry;
@@ -213,6 +214,55 @@ void BM_Resection(benchmark::State& state) {
   state.counters["accepted"] = accepted / calls;
 }
 BENCHMARK(BM_Resection)->Arg(0)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+// The hand-over's bundle adjustment (vision/scene_refinement.h) over one run: the scene from the rig's (initial,
+// target) pair, then state.range(0) keyframes on the straight path from (-3, -8, -30 deg) to the goal, each at 0.8 of
+// the last one's distance (the refinement's spacing), sigma = 1 px, each given at its true pose; every keyframe runs
+// one refinement (4 Levenberg-Marquardt iterations). Time per run, with the scene's copy and the reset; counter
+// `per_refinement` [us] and the observations of the last refinement.
+void BM_SceneRefinement(benchmark::State& state) {
+  const ResectionRig rig(0);
+  const int keyframes = static_cast<int>(state.range(0));
+  ev::Reconstruction reconstructed;
+  if (!ev::reconstructPlanar(rig.initial_pair, rig.camera, ev::ReconstructionOptions{}, reconstructed).accepted()) {
+    state.SkipWithError("reconstruction refused");
+    return;
+  }
+  const eg::Pose2 start{-3.0, -8.0, -30.0 * kDeg};
+  episervo::common::Random rng(9, 0);
+  ev::ImagePoints target_image, image;
+  ev::projectLandmarks(rig.scene, eg::Pose2{}, rig.camera, target_image);
+  std::vector<ev::Correspondences> frames;
+  std::vector<eg::Pose2> poses;
+  for (int k = 1; k <= keyframes; ++k) {
+    const double r = std::pow(0.8, k);
+    const eg::Pose2 pose{r * start.x, r * start.z, r * start.phi};
+    ev::projectLandmarks(rig.scene, pose, rig.camera, image);
+    ev::Correspondences f;
+    ev::matchCorrespondences(image, target_image, f);
+    ev::corruptCurrentPoints(f, {1.0, 0.0}, rig.camera, rng);
+    frames.push_back(f);
+    poses.push_back({pose.x / rig.d0, pose.z / rig.d0, pose.phi});
+  }
+  ev::RefinementOptions options;
+  options.keyframes = keyframes;
+  ev::SceneRefinement refinement;
+  double observations = 0.0;
+  for (auto _ : state) {
+    ev::Reconstruction scene = reconstructed;
+    refinement.reset(options, rig.initial_pair, target_image.size());
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      eg::Pose2 p = poses[k];
+      refinement.observe(p, frames[k], rig.camera, scene);
+    }
+    observations = static_cast<double>(refinement.stats().observations);
+    benchmark::ClobberMemory();
+  }
+  state.counters["observations"] = observations;
+  state.counters["per_refinement"] = benchmark::Counter(static_cast<double>(state.iterations()) * keyframes,
+                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SceneRefinement)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
