@@ -6,6 +6,8 @@ function(episervo_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main episervo_warnings)
+  # The fixtures every suite shares (scratch_dir.h), by their bare names.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     EPISERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EPISERVO_BINARY="$<TARGET_FILE:episervo>")

@@ -40,6 +40,7 @@
 
 #include "episervo/app/atomic_output_dir.h"
 #include "read_file.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -146,16 +147,13 @@ bool waitFor(pid_t pid, const std::function<bool()>& ready) {
   return false;
 }
 
-class AtomicOutput : public testing::Test {
+class AtomicOutput : public episervo::test::ScratchDirTest {
 protected:
+  AtomicOutput() : ScratchDirTest("episervo_atomic_") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("episervo_atomic_" + std::to_string(::getpid()) + "_" +
-                                        testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     out_ = dir_ / "run";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// A short complete run into out_ (2 s of simulated time: 201 rows).
   void completeRun(const std::string& duration = "2") {
@@ -228,7 +226,6 @@ protected:
     EXPECT_TRUE(siblings(out_, ".tmp-").empty());
   }
 
-  fs::path dir_;
   fs::path out_;
 };
 

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_episervo.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -23,22 +24,10 @@ namespace {
 using episervo::test::Result;
 using episervo::test::runEpiservo;
 
-class Cli : public ::testing::Test {
+class Cli : public episervo::test::ScratchDirTest {
 protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("episervo_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  Cli() : ScratchDirTest("episervo_cli_") {}
   std::string out() const { return (dir_ / "out").string(); }
-  fs::path dir_;
 };
 
 const char* kGood =

@@ -16,6 +16,7 @@
 
 #include "read_file.h"
 #include "run_episervo.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -24,21 +25,9 @@ namespace {
 using episervo::test::readFile;
 using episervo::test::runEpiservo;
 
-class CompareCommand : public ::testing::Test {
+class CompareCommand : public episervo::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("episervo-compare-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  fs::path dir_;
+  CompareCommand() : ScratchDirTest("episervo-compare-") {}
 };
 
 /// Two starts, 4 simulated seconds at 20 ms, analytic epipoles: the SMC and the PBVS.

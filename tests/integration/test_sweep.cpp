@@ -24,6 +24,7 @@
 #include "episervo/app/sweep_command.h"
 #include "run_episervo.h"
 #include "read_file.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -136,24 +137,10 @@ std::string smallSweep(const std::string& extra = "", int trials = 13) {
          "  max_abs_phi_deg: 10\n";
 }
 
-class Sweep : public ::testing::Test {
+class Sweep : public episervo::test::ScratchDirTest {
 protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("episervo_sweep_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  Sweep() : ScratchDirTest("episervo_sweep_", /*keep_on_failure=*/true) {}
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 void expectSameResults(const fs::path& a, const fs::path& b) {

@@ -25,6 +25,7 @@
 #include "episervo/app/run_command.h"
 #include "episervo/app/run_images.h"
 #include "episervo/sim/scenario.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 using episervo::app::ImageSchedule;
@@ -146,16 +147,9 @@ int rowsWithOne(const fs::path& log, const std::string& name) {
   return n;
 }
 
-class RunImages : public ::testing::Test {
+class RunImages : public episervo::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("episervo_run_images_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  RunImages() : ScratchDirTest("episervo_run_images_") {}
 
   /// Checks the layout of a run with images: target.png, cam_/view_ 0..frames-1, sizes, content.
   void expectImages(const fs::path& out, int frames, unsigned int w, unsigned int h) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "episervo/io/compare_yaml.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -20,19 +21,10 @@ using episervo::io::loadCompare;
 const std::string kSource = EPISERVO_SOURCE_DIR;
 
 /// Writes \p text into a temporary comparison file (removed with the fixture).
-class CompareFile : public ::testing::Test {
+class CompareFile : public episervo::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("episervo-compare-yaml-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& text) {
-    const std::string path = (dir_ / "cmp.yaml").string();
-    std::ofstream(path) << text;
-    return path;
-  }
+  CompareFile() : ScratchDirTest("episervo-compare-yaml-") {}
+  std::string write(const std::string& text) { return ScratchDirTest::write("cmp.yaml", text); }
   /// The InputError loading \p text gives (fails the test when there is none).
   InputError errorOf(const std::string& text) {
     const std::string path = write(text);
@@ -45,7 +37,6 @@ class CompareFile : public ::testing::Test {
     ADD_FAILURE() << "no InputError for:\n" << text;
     return InputError("", 0, "", "");
   }
-  fs::path dir_;
 };
 
 const std::string kBase = "base: " + kSource + "/config/scenarios/analytic.yaml\n";
