@@ -71,7 +71,7 @@ void SceneRefinement::reset(const RefinementOptions &options, const Corresponden
   has_target_.assign(capacity_, 0);
   has_initial_.assign(capacity_, 0);
   keyframes_ = 0;
-  keyframe_pose_.assign(kMaxKeyframes, Eigen::Vector3d::Zero());
+  keyframe_pose_.fill(Eigen::Vector3d::Zero());
   keyframe_px_.assign(views, Eigen::Vector2d::Zero());
   keyframe_has_.assign(views, 0);
   point_slot_.assign(capacity_, -1);
@@ -79,6 +79,7 @@ void SceneRefinement::reset(const RefinementOptions &options, const Corresponden
   gp_.assign(capacity_, Eigen::Vector3d::Zero());
   trial_points_.assign(capacity_, Eigen::Vector3d::Zero());
   used_.assign(capacity_ * (kMaxKeyframes + 2), 0);
+  W_.assign(capacity_ * (kMaxKeyframes + 2), Eigen::Matrix3d::Zero());
   stats_ = RefinementStats{};
   if (options_.keyframes == 0) return;
   for (std::size_t i = 0; i < frame0.size(); ++i) {
@@ -145,10 +146,11 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
   // C0 = (cos beta, sin beta) keeps |C0| = 1, the unit of length; d(x0, z0)/d beta = (-z0, x0).
   double beta = std::atan2(scene.initial.z, scene.initial.x), phi0 = scene.initial.phi;
 
-  auto viewPose = [&](int v, double b, double f0) -> Eigen::Vector3d {
-    if (v == 0) return Eigen::Vector3d::Zero();
+  // The pose of view v with C0 at (b, f0) and the keyframes at \p keyframes (keyframe_pose_ or a trial's).
+  auto viewPose = [&](int v, double b, double f0, const std::array<Eigen::Vector3d, kMaxKeyframes> &keyframes) {
+    if (v == 0) return Eigen::Vector3d::Zero().eval();
     if (v == 1) return Eigen::Vector3d(std::cos(b), std::sin(b), f0);
-    return keyframe_pose_[static_cast<std::size_t>(v - 2)];
+    return keyframes[static_cast<std::size_t>(v - 2)];
   };
   auto pixelOf = [&](int v, int q) -> const Eigen::Vector2d * {
     const std::size_t uq = static_cast<std::size_t>(q);
@@ -157,7 +159,8 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
     const std::size_t at = static_cast<std::size_t>(v - 2) * capacity_ + uq;
     return keyframe_has_[at] ? &keyframe_px_[at] : nullptr;
   };
-  auto usedAt = [&](std::size_t j, int v) -> std::uint8_t & { return used_[j * (kMaxKeyframes + 2) + v]; };
+  auto at = [](std::size_t j, int v) { return j * (kMaxKeyframes + 2) + static_cast<std::size_t>(v); };
+  auto usedAt = [&](std::size_t j, int v) -> std::uint8_t & { return used_[at(j, v)]; };
 
   // The observations used: those within the gate at the start, fixed for this refinement (the costs then compare).
   std::size_t used = 0;
@@ -172,7 +175,8 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
       usedAt(j, v) = 0;
       const Eigen::Vector2d *px = point_slot_[j] < 0 ? nullptr : pixelOf(v, point_slot_[j]);
       Eigen::Vector2d r;
-      if (!px || !residual(viewPose(v, beta, phi0), scene.points[j], *px, camera, r, nullptr, nullptr)) continue;
+      if (!px || !residual(viewPose(v, beta, phi0, keyframe_pose_), scene.points[j], *px, camera, r, nullptr, nullptr))
+        continue;
       if (!(r.squaredNorm() < gate2)) continue;
       usedAt(j, v) = 1;
       point_cost += r.squaredNorm();
@@ -199,10 +203,8 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
       for (int v = 0; v < V; ++v) {
         if (!usedAt(j, v)) continue;
         Eigen::Vector2d r;
-        sum += residual(v == 0   ? Eigen::Vector3d::Zero()
-                        : v == 1 ? Eigen::Vector3d(std::cos(b), std::sin(b), f0)
-                                 : trial_pose_[static_cast<std::size_t>(v - 2)],
-                        trial_points_[j], *pixelOf(v, point_slot_[j]), camera, r, nullptr, nullptr)
+        sum += residual(viewPose(v, b, f0, trial_pose_), trial_points_[j], *pixelOf(v, point_slot_[j]), camera, r,
+                        nullptr, nullptr)
                    ? r.squaredNorm()
                    : 4.0 * gate2;
       }
@@ -224,7 +226,6 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
   CameraVector bvec(D), dc(D);
   std::array<Eigen::Matrix<double, 2, 3>, kMaxKeyframes + 2> Jc, Jx;
   std::array<Eigen::Vector2d, kMaxKeyframes + 2> rv;
-  std::array<Eigen::Matrix3d, kMaxKeyframes + 2> W;  // W_v = Jc_v^T Jx_v (rows beyond the view's width are 0)
   for (int iteration = 0; iteration < options_.iterations; ++iteration) {
     S.setZero();
     bvec.setZero();
@@ -235,9 +236,10 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
       for (int v = 0; v < V; ++v) {
         if (!usedAt(j, v)) continue;
         Eigen::Matrix<double, 2, 3> Jpose;
-        if (!residual(viewPose(v, beta, phi0), scene.points[j], *pixelOf(v, point_slot_[j]), camera, rv[v], &Jpose,
-                      &Jx[v])) {
-          W[v].setZero();
+        Eigen::Matrix3d &W = W_[at(j, v)];  // Jc^T Jx (rows beyond the view's width are 0), for the back-substitution
+        if (!residual(viewPose(v, beta, phi0, keyframe_pose_), scene.points[j], *pixelOf(v, point_slot_[j]), camera,
+                      rv[v], &Jpose, &Jx[v])) {
+          W.setZero();
           Jx[v].setZero();
           rv[v].setZero();
           continue;
@@ -250,7 +252,7 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
         const int o = offset(v), w = width(v);
         S.block(o, o, w, w).noalias() += (Jc[v].transpose() * Jc[v]).topLeftCorner(w, w);
         bvec.segment(o, w).noalias() += (Jc[v].transpose() * rv[v]).head(w);
-        W[v] = Jc[v].transpose() * Jx[v];
+        W = Jc[v].transpose() * Jx[v];
       }
       if (!any) {  // also a point none of whose views is used
         Hpp_inv_[j].setZero();
@@ -264,12 +266,13 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
       // Schur complement: S -= W H^-1 W^T over the pairs of camera views of this point, b -= W H^-1 g.
       for (int v = 1; v < V; ++v) {
         if (!usedAt(j, v)) continue;
-        const Eigen::Matrix3d WH = W[v] * Hinv;
+        const Eigen::Matrix3d WH = W_[at(j, v)] * Hinv;
         const int ov = offset(v), wv = width(v);
         bvec.segment(ov, wv).noalias() -= (WH * gp).head(wv);
         for (int u = 1; u < V; ++u) {
           if (!usedAt(j, u)) continue;
-          S.block(ov, offset(u), wv, width(u)).noalias() -= (WH * W[u].transpose()).topLeftCorner(wv, width(u));
+          S.block(ov, offset(u), wv, width(u)).noalias() -=
+              (WH * W_[at(j, u)].transpose()).topLeftCorner(wv, width(u));
         }
       }
     }
@@ -290,15 +293,8 @@ void SceneRefinement::refine(const CameraModel &camera, Reconstruction &scene) {
     // The points' steps by back-substitution: dp = -H^-1 (g + sum_v W_v^T dc_v).
     for (std::size_t j = 0; j < N; ++j) {
       Eigen::Vector3d g = gp_[j];
-      for (int v = 1; v < V; ++v) {
-        if (!usedAt(j, v)) continue;
-        Eigen::Matrix<double, 2, 3> Jpose, Jxv;
-        Eigen::Vector2d r;
-        if (!residual(viewPose(v, beta, phi0), scene.points[j], *pixelOf(v, point_slot_[j]), camera, r, &Jpose, &Jxv))
-          continue;
-        const Eigen::Matrix3d Wv = cameraJacobian(v, Jpose, beta).transpose() * Jxv;
-        g.noalias() += Wv.topRows(width(v)).transpose() * dc.segment(offset(v), width(v));
-      }
+      for (int v = 1; v < V; ++v)
+        if (usedAt(j, v)) g.noalias() += W_[at(j, v)].topRows(width(v)).transpose() * dc.segment(offset(v), width(v));
       trial_points_[j] = scene.points[j] - Hpp_inv_[j] * g;  // unchanged for a point without used views
     }
     for (int k = 0; k < K; ++k)

@@ -76,12 +76,13 @@ class SceneRefinement {
   std::vector<Eigen::Vector2d> target_px_, initial_px_;  ///< by slot
   std::vector<std::uint8_t> has_target_, has_initial_;
   int keyframes_ = 0;
-  std::vector<Eigen::Vector3d> keyframe_pose_;  ///< (x, z, phi) of each keyframe
+  std::array<Eigen::Vector3d, kMaxKeyframes> keyframe_pose_;  ///< (x, z, phi) of each keyframe
   std::vector<Eigen::Vector2d> keyframe_px_;    ///< [keyframe * capacity + slot]
   std::vector<std::uint8_t> keyframe_has_;
   // Work buffers of refine(), sized by reset().
   std::vector<int> point_slot_;
   std::vector<std::uint8_t> used_;  ///< [point * (kMaxKeyframes + 2) + view]
+  std::vector<Eigen::Matrix3d> W_;  ///< Jc^T Jx of each used observation, same index, of the last normal equations
   std::vector<Eigen::Matrix3d> Hpp_inv_;
   std::vector<Eigen::Vector3d> gp_;
   std::vector<Eigen::Vector3d> trial_points_;
